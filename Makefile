@@ -1,0 +1,60 @@
+# Gimbal Lab: the two commands of the README, and the steps they are made of.
+#   make run   installs what is missing, builds, and starts the app
+#   make test  installs what is missing, builds, and runs every test
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+
+# Debian 12 packages (TOOLCHAIN.md). xauth is only a Recommends of xvfb, but xvfb-run needs it.
+PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
+  libglfw3-dev libosmesa6-dev libegl-dev libpng-dev python3-glad fonts-dejavu-core \
+  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool
+
+.PHONY: deps build test run bench screenshots format clean
+
+deps:
+	@installed=" $$(dpkg-query -W -f='$${db:Status-Status}:$${Package} ' $(PACKAGES) 2>/dev/null) "; \
+	missing=""; \
+	for p in $(PACKAGES); do \
+	  case "$$installed" in *" installed:$$p "*) ;; *) missing="$$missing $$p" ;; esac; \
+	done; \
+	if [ -z "$$missing" ]; then exit 0; fi; \
+	if [ "$$(id -u)" -eq 0 ]; then \
+	  echo "make deps: installing$$missing"; \
+	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	else \
+	  echo "make deps: missing packages; run:"; \
+	  echo "  sudo apt-get install -y --no-install-recommends$$missing"; \
+	  exit 1; \
+	fi
+
+$(BUILD_DIR)/CMakeCache.txt:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+test: deps build
+	cd $(BUILD_DIR) && ctest --output-on-failure
+
+# Until the window exists, the app's main job is the lessons' worked examples.
+GL := ./$(BUILD_DIR)/gimbal-lab
+run: deps build
+	@echo "== Seed 000's worked example: a 60° turn about x, typed from the slide"
+	@$(GL) convert --from matrix --to quaternion,axis-angle 1 0 0  0 0.5 -0.87  0 0.87 0.5
+	@echo; echo "== Z-Y-X at β = +90° (α = 40°, γ = 15°): gimbal lock, only α−γ is determined"
+	@$(GL) convert --from euler:ZYX --to matrix,euler:ZYX 40 90 15
+	@echo; echo "== ... and at β = −90°: only α+γ is determined"
+	@$(GL) convert --from euler:ZYX --to matrix,euler:ZYX 40 -90 15
+	@echo; echo "== Eigen's eulerAngles gives 150°/170°/−175° for this pose; the canonical answer:"
+	@$(GL) convert --from euler:ZYX --to euler:ZYX,quaternion -30 10 5
+	@echo; echo "== Near 180°: the robust extraction picks the largest component"
+	@$(GL) convert --from axis-angle --to quaternion 1 1 0 179.9
+
+bench: deps build
+	./$(BUILD_DIR)/tests/bench/gimbal-bench
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+clean:
+	rm -rf $(BUILD_DIR)

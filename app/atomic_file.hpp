@@ -1,0 +1,22 @@
+// Files that are either whole or absent: written to a temporary file in the same
+// directory, then renamed over the target (rename is atomic within one file system).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace gimbal {
+
+struct FileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Replaces `path` with `bytes`. On failure it throws FileError naming the path and the
+// reason, and leaves neither a partial file nor its temporary behind.
+void writeFileAtomically(const std::string& path, std::string_view bytes);
+
+// The whole file; FileError naming the path and the reason if it cannot be read.
+std::string readFile(const std::string& path);
+
+}  // namespace gimbal

@@ -1,0 +1,317 @@
+// `gimbal-lab convert`: reads one rotation in one representation and prints it in others.
+// Every number comes from core/; this file only parses, checks and formats.
+#include "cli/convert.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/numbers.hpp"
+#include "cli/usage_error.hpp"
+#include "euler.hpp"
+#include "matrix.hpp"
+#include "quaternion.hpp"
+
+namespace gimbal::cli {
+namespace {
+
+// Slide values are a little off: up to this deviation the input is repaired with a
+// warning; beyond it, only with --orthonormalize / --normalize.
+constexpr double kRepairLimit = 0.01;
+// Deviations below this are rounding in the typed digits and not worth a warning.
+constexpr double kWarnThreshold = 1e-9;
+
+enum class Kind { Matrix, Euler, Quaternion, AxisAngle };
+
+struct KindSpec {
+  Kind kind;
+  EulerSequence sequence;  // for Kind::Euler
+};
+
+std::string validSequences() {
+  std::string out;
+  for (const auto& name : EulerSequence::allNames()) out += (out.empty() ? "" : " ") + name;
+  return out;
+}
+
+KindSpec parseKind(const std::string& text) {
+  if (text == "matrix") return {Kind::Matrix, {}};
+  if (text == "quaternion") return {Kind::Quaternion, {}};
+  if (text == "axis-angle") return {Kind::AxisAngle, {}};
+  if (text.rfind("euler:", 0) == 0) {
+    const std::string seq = text.substr(6);
+    if (auto parsed = EulerSequence::parse(seq)) return {Kind::Euler, *parsed};
+    throw UsageError("unknown Euler sequence '" + seq + "'; valid: " + validSequences());
+  }
+  throw UsageError("unknown kind '" + text +
+                   "'; valid: matrix, euler:SEQ, quaternion, axis-angle" +
+                   " (SEQ one of: " + validSequences() + ")");
+}
+
+std::size_t numberCount(Kind kind) {
+  switch (kind) {
+    case Kind::Matrix:
+      return 9;
+    case Kind::Euler:
+      return 3;
+    case Kind::Quaternion:
+    case Kind::AxisAngle:
+      return 4;
+  }
+  return 0;
+}
+
+struct Options {
+  std::string from;
+  std::string to;
+  std::vector<std::string> numbers;
+  bool radians = false;
+  bool passive = false;
+  bool scalarFirst = false;
+  bool json = false;
+  bool orthonormalize = false;
+  bool normalize = false;
+};
+
+// The input, checked and repaired, as the active matrix R.
+Eigen::Matrix3d readRotation(const KindSpec& from, const std::vector<double>& v,
+                             const Options& opt) {
+  const double toRad = opt.radians ? 1.0 : deg2rad(1.0);
+  switch (from.kind) {
+    case Kind::Matrix: {
+      Eigen::Matrix3d m;
+      m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+      if (m.determinant() <= 0.0) {
+        throw UsageError("the matrix has det " + formatNumber(m.determinant()) +
+                         " <= 0: a reflection, not a rotation");
+      }
+      const double off = orthonormalityError(m);
+      if (off > kRepairLimit && !opt.orthonormalize) {
+        throw UsageError("the matrix is off orthonormal by " + formatNumber(off) +
+                         " (max |M^T M - I|); pass --orthonormalize to use the nearest rotation");
+      }
+      if (off > kWarnThreshold) {
+        std::cerr << "warning: the matrix is off orthonormal by " << formatNumber(off)
+                  << " (max |M^T M - I|); using the nearest rotation\n";
+        m = nearestRotation(m);
+      }
+      return opt.passive ? Eigen::Matrix3d(m.transpose()) : m;
+    }
+    case Kind::Euler:
+      return eulerToMatrix(from.sequence, Eigen::Vector3d(v[0], v[1], v[2]) * toRad);
+    case Kind::Quaternion: {
+      const Eigen::Vector4d e = opt.scalarFirst ? Eigen::Vector4d(v[1], v[2], v[3], v[0])
+                                                : Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+      const double norm = e.norm();
+      if (norm == 0.0) throw UsageError("the zero quaternion is not a rotation");
+      const double off = std::abs(norm - 1.0);
+      if (off > kRepairLimit && !opt.normalize) {
+        throw UsageError("the quaternion's norm is " + formatNumber(norm) +
+                         ", not 1; pass --normalize to scale it to unit length");
+      }
+      if (off > kWarnThreshold) {
+        std::cerr << "warning: the quaternion's norm is " << formatNumber(norm)
+                  << " (off by " << formatNumber(off) << "); normalising it\n";
+      }
+      return EulerParams::fromVector(e / norm).toActive();
+    }
+    case Kind::AxisAngle: {
+      const Eigen::Vector3d axis(v[0], v[1], v[2]);
+      if (axis.norm() == 0.0) throw UsageError("the axis of an axis-angle must be nonzero");
+      return EulerParams::fromAxisAngle(axis, v[3] * toRad).toActive();
+    }
+  }
+  return Eigen::Matrix3d::Identity();
+}
+
+// --- output -------------------------------------------------------------------------
+
+struct Output {
+  std::ostringstream text;
+  nlohmann::ordered_json json = nlohmann::ordered_json::object();
+  nlohmann::ordered_json eulers = nlohmann::ordered_json::array();
+};
+
+std::string angleUnit(const Options& opt) { return opt.radians ? " rad" : "°"; }
+
+void addMatrix(Output& out, const Eigen::Matrix3d& R, const Options& opt) {
+  const Eigen::Matrix3d M = opt.passive ? Eigen::Matrix3d(R.transpose()) : R;
+  out.text << (opt.passive ? "matrix C (passive, v_body = C v_world, C = R^T)\n"
+                           : "matrix R (active, v_world = R v_body)\n");
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int i = 0; i < 3; ++i) {
+    out.text << "  " << formatRow({M(i, 0), M(i, 1), M(i, 2)}) << '\n';
+    rows.push_back({M(i, 0), M(i, 1), M(i, 2)});
+  }
+  out.json["matrix"] = rows;
+}
+
+void addQuaternion(Output& out, const Eigen::Matrix3d& R) {
+  const RobustExtraction ex = fromActiveRobust(R);
+  const Eigen::Vector4d e = ex.params.toVector();
+  out.text << "quaternion (Euler parameters, scalar last: ε1 ε2 ε3 ε4)\n"
+           << "  " << formatRow({e[0], e[1], e[2], e[3]}) << '\n'
+           << "  robust extraction used branch " << toString(ex.branch)
+           << ": the largest of 4ε1², 4ε2², 4ε3², 4ε4² = "
+           << formatRow({ex.candidates[0], ex.candidates[1], ex.candidates[2],
+                         ex.candidates[3]})
+           << '\n';
+  out.json["quaternion"] = {e[0], e[1], e[2], e[3]};
+}
+
+void addAxisAngle(Output& out, const Eigen::Matrix3d& R, const Options& opt) {
+  const EulerParams::AxisAngle aa = fromActiveRobust(R).params.toAxisAngle();
+  const double angle = opt.radians ? aa.angle : rad2deg(aa.angle);
+  out.text << "axis-angle\n"
+           << "  axis  " << formatRow({aa.axis[0], aa.axis[1], aa.axis[2]}) << '\n'
+           << "  angle " << formatNumber(angle) << angleUnit(opt) << '\n';
+  out.json["axis_angle"] = {{"axis", {aa.axis[0], aa.axis[1], aa.axis[2]}}, {"angle", angle}};
+}
+
+std::string describe(const EulerSequence& seq) {
+  static const char* const kAxisNames[] = {"X", "Y", "Z"};
+  static const char* const kAngles[] = {"α", "β", "γ"};
+  // Extrinsic "xyz" (α, β, γ) is intrinsic "ZYX" with the angles reversed: Rz(γ)·Ry(β)·Rx(α).
+  const EulerSequence in = seq.toIntrinsic();
+  std::string product = "R =";
+  for (int i = 0; i < 3; ++i) {
+    product += std::string(i ? "·R" : " R") + kAxisNames[in.axes[i]] + "(" +
+               kAngles[seq.intrinsic ? i : 2 - i] + ")";
+  }
+  return std::string(seq.intrinsic ? "intrinsic, about the moving axes: "
+                                   : "extrinsic, about the fixed axes: ") +
+         product;
+}
+
+void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R,
+              const Options& opt) {
+  const EulerSolution sol = matrixToEuler(seq, R);
+  const double unit = opt.radians ? 1.0 : rad2deg(1.0);
+  const Eigen::Vector3d a = sol.angles * unit;
+  out.text << "euler " << seq.name() << " (" << describe(seq) << ")\n"
+           << "  α β γ " << formatRow({a[0], a[1], a[2]}) << angleUnit(opt) << '\n';
+  nlohmann::ordered_json determined = nullptr;
+  if (sol.gimbalLock) {
+    const std::string combo = sol.combination == LockCombination::AlphaMinusGamma ? "α−γ" : "α+γ";
+    const double value = sol.combinationValue * unit;
+    out.text << "  GIMBAL LOCK: only " << combo << " = " << formatNumber(value) << angleUnit(opt)
+             << " is determined; shown with γ = 0\n";
+    determined = {{"combination", toString(sol.combination)}, {"value", value}};
+  } else if (sol.second) {
+    const Eigen::Vector3d b = *sol.second * unit;
+    out.text << "  or    " << formatRow({b[0], b[1], b[2]}) << angleUnit(opt)
+             << "  (the second solution)\n";
+  }
+  out.text << "  distance to lock " << formatNumber(rad2deg(sol.distanceToLock)) << "°\n";
+  out.eulers.push_back({{"seq", seq.name()},
+                        {"angles", {a[0], a[1], a[2]}},
+                        {"gimbal_lock", sol.gimbalLock},
+                        {"determined", determined}});
+}
+
+std::vector<KindSpec> parseTargets(const std::string& list) {
+  std::vector<KindSpec> targets;
+  std::stringstream ss(list);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item == "all") {
+      for (const char* k : {"matrix", "quaternion", "axis-angle"}) targets.push_back(parseKind(k));
+      for (const auto& name : EulerSequence::allNames()) {
+        targets.push_back(parseKind("euler:" + name));
+      }
+    } else {
+      targets.push_back(parseKind(item));
+    }
+  }
+  if (targets.empty()) throw UsageError("--to needs at least one kind");
+  return targets;
+}
+
+void runConvert(const Options& opt) {
+  const KindSpec from = parseKind(opt.from);
+  const std::vector<KindSpec> targets = parseTargets(opt.to);
+  const std::size_t expected = numberCount(from.kind);
+  if (opt.numbers.size() != expected) {
+    throw UsageError("--from " + opt.from + " takes " + std::to_string(expected) +
+                     " numbers, got " + std::to_string(opt.numbers.size()));
+  }
+  std::vector<double> values;
+  for (const auto& text : opt.numbers) values.push_back(parseFiniteNumber(text));
+
+  const Eigen::Matrix3d R = readRotation(from, values, opt);
+  Output out;
+  for (const KindSpec& target : targets) {
+    switch (target.kind) {
+      case Kind::Matrix:
+        addMatrix(out, R, opt);
+        break;
+      case Kind::Quaternion:
+        addQuaternion(out, R);
+        break;
+      case Kind::AxisAngle:
+        addAxisAngle(out, R, opt);
+        break;
+      case Kind::Euler:
+        addEuler(out, target.sequence, R, opt);
+        break;
+    }
+  }
+  if (opt.json) {
+    // One sequence asked: "euler" is that object; several: a list in the order asked.
+    if (out.eulers.size() == 1) out.json["euler"] = out.eulers[0];
+    if (out.eulers.size() > 1) out.json["euler"] = out.eulers;
+    std::cout << out.json.dump() << '\n';
+  } else {
+    std::cout << out.text.str();
+  }
+}
+
+}  // namespace
+
+void addConvertCommand(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "convert", "Convert one rotation between matrix, Euler angles, quaternion and axis-angle.");
+  cmd->add_option("--from", opt->from, "input KIND: matrix | euler:SEQ | quaternion | axis-angle")
+      ->required();
+  cmd->add_option("--to", opt->to, "output KIND[,KIND...], or 'all'")->required();
+  cmd->add_flag("--radians", opt->radians, "angles in radians (default: degrees)");
+  cmd->add_flag("--passive", opt->passive, "read and print matrices as C = R^T (spacecraft style)");
+  cmd->add_flag("--scalar-first", opt->scalarFirst,
+                "quaternions as ε4 ε1 ε2 ε3 (default: scalar last)");
+  cmd->add_flag("--json", opt->json, "print one JSON object holding only the requested keys");
+  cmd->add_flag("--orthonormalize", opt->orthonormalize,
+                "accept a matrix of any orthonormality error and use the nearest rotation");
+  cmd->add_flag("--normalize", opt->normalize, "accept a quaternion of any nonzero norm");
+  cmd->add_option("numbers", opt->numbers, "the input's numbers (see KINDS)");
+  cmd->footer(R"(KINDS
+  matrix       9 numbers, row-major (active R unless --passive)
+  euler:SEQ    3 angles; SEQ as in scipy: upper case intrinsic (ZYX = Rz·Ry·Rx about
+               the moving axes), lower case extrinsic (xyz about the fixed axes).
+               Tait-Bryan: XYZ XZY YXZ YZX ZXY ZYX; proper Euler: XYX XZX YXY YZY ZXZ ZYZ
+  quaternion   ε1 ε2 ε3 ε4 (vector part, then scalar), or ε4 first with --scalar-first
+  axis-angle   ax ay az angle
+
+Output ranges: first and third angle in (-180°, 180°]; middle in [-90°, 90°] (Tait-Bryan)
+or [0°, 180°] (proper Euler). At gimbal lock only α-γ or α+γ is determined; the output
+says which and gives the member of the family with γ = 0.
+A matrix off orthonormal by at most 0.01, or a quaternion whose norm is off by at most 0.01,
+is repaired with a warning on stderr. Bad input: one line on stderr, exit status 2.
+
+EXAMPLES
+  The seeds' worked example, a 60° turn about x typed from a slide:
+    gimbal-lab convert --from matrix --to quaternion  1 0 0  0 0.5 -0.87  0 0.87 0.5
+  Gimbal lock of Z-Y-X at β = 90°: only α-γ = 25° is determined:
+    gimbal-lab convert --from euler:ZYX --to euler:ZYX,matrix 40 90 15
+  Everything, as JSON:
+    gimbal-lab convert --from axis-angle --to all --json 0 0 1 30
+  Spacecraft-style passive matrix from a scalar-first quaternion:
+    gimbal-lab convert --from quaternion --scalar-first --to matrix --passive 0.9659258 0 0 0.2588190)");
+  cmd->callback([opt] { runConvert(*opt); });
+}
+
+}  // namespace gimbal::cli

@@ -1,0 +1,10 @@
+# Pure rotation math on Eigen types. No GL here.
+add_library(gimbal_core STATIC
+  euler.cpp
+  quaternion.cpp
+  kinematics.cpp
+  attitude.cpp
+  mount.cpp
+  matrix.cpp)
+target_include_directories(gimbal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gimbal_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,54 @@
+// Quaternion attitude control with its Lyapunov function (LESSONS.md §5, seed 002 §4.2).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "quaternion.hpp"
+
+namespace gimbal {
+
+struct RigidBody {
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();  // I, body frame
+};
+
+struct AttitudeState {
+  EulerParams q;                                    // body attitude (active)
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // body rates, rad/s
+};
+
+// u = −K_d ω − k ε_e (eq. 10). With `useSignEta`, u = −K_d ω − k·sign(η_e)·ε_e, which
+// takes the short way round instead of unwinding (§5).
+struct AttitudeController {
+  Eigen::Matrix3d Kd = Eigen::Matrix3d::Identity();
+  double k = 1.0;
+  bool useSignEta = false;
+  EulerParams desired;
+
+  Eigen::Vector3d torque(const AttitudeState& s) const;
+};
+
+// V = ½ωᵀIω + k[ε_eᵀε_e + (η_e − 1)²] and V̇ = −ωᵀK_dω (§5). With `useSignEta` the
+// law's equilibrium is η_e = sign(η_e), so V uses (η_e − sign(η_e))² instead; V̇ is the
+// same.
+double lyapunov(const RigidBody& body, const AttitudeController& c, const AttitudeState& s);
+double lyapunovRate(const AttitudeController& c, const AttitudeState& s);
+
+// Plant I ω̇ + ω×Iω = u with eq. 9, integrated by RK4 on the full state.
+AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
+                           const AttitudeState& s, double h);
+
+struct SimulationSample {
+  double t;
+  AttitudeState state;
+  double V;
+};
+struct SimulationResult {
+  std::vector<SimulationSample> samples;
+  // The total angle the body turned through, radians: the integral of |ω| dt.
+  double angleTurned = 0.0;
+};
+SimulationResult simulateAttitude(const RigidBody& body, const AttitudeController& c,
+                                  const AttitudeState& initial, double h, double duration);
+
+}  // namespace gimbal

@@ -1,0 +1,30 @@
+// Rate kinematics (LESSONS.md §4, seed 002 eq. 9).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "euler.hpp"
+#include "quaternion.hpp"
+
+namespace gimbal {
+
+// ε̇ = ½(−ω×ε + ηω), η̇ = −½ωᵀε, with ω in the body frame: q̇ = ½ q ⊗ (ω, 0).
+// Returned as (ε̇1, ε̇2, ε̇3, η̇).
+Eigen::Vector4d quaternionRate(const EulerParams& q, const Eigen::Vector3d& omegaBody);
+
+struct EulerRates {
+  Eigen::Vector3d rates = Eigen::Vector3d::Zero();  // α̇, β̇, γ̇ in rad/s, when regular
+  bool singular = false;  // at lock the rates do not exist; `rates` is then zero
+};
+// Euler-angle rates from body ω for any sequence: solves
+// α̇ a1 + β̇ a2 + γ̇ a3 = R ω_body (§1, §4). For ZYX this is α̇ = (q sγ + r cγ)/cβ, ...
+// Reports `singular` when |det[a1 a2 a3]| < tolerance instead of returning inf/NaN.
+EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
+                      const Eigen::Vector3d& omegaBody, double tolerance = 1e-12);
+
+// Exact step for constant body ω over h: q ⊗ exp(ωh/2).
+EulerParams integrateExact(const EulerParams& q, const Eigen::Vector3d& omegaBody, double h);
+// Classic RK4 on eq. 9, then renormalised.
+EulerParams integrateRK4(const EulerParams& q, const Eigen::Vector3d& omegaBody, double h);
+
+}  // namespace gimbal

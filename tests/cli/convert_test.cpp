@@ -1,0 +1,225 @@
+// `gimbal-lab convert`, run as a real process: exit codes, messages, and JSON that
+// matches the core library.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "euler.hpp"
+#include "quaternion.hpp"
+#include "run_command.hpp"
+
+namespace gimbal {
+namespace {
+
+using test::CommandResult;
+using test::runCommand;
+
+CommandResult convert(std::vector<std::string> args) {
+  args.insert(args.begin(), "convert");
+  return runCommand(GIMBAL_LAB_EXE, args);
+}
+
+nlohmann::json convertJson(std::vector<std::string> args) {
+  args.push_back("--json");
+  const CommandResult r = convert(args);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+std::size_t lineCount(const std::string& s) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+const std::vector<std::string> kSlideMatrix = {"1", "0", "0",    "0",  "0.5",
+                                               "-0.87", "0", "0.87", "0.5"};
+
+TEST(Convert, SeedsWorkedExampleFromTheSlide) {
+  std::vector<std::string> args = {"--from", "matrix", "--to", "quaternion", "--json"};
+  args.insert(args.end(), kSlideMatrix.begin(), kSlideMatrix.end());
+  const CommandResult r = convert(args);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto q = nlohmann::json::parse(r.out).at("quaternion");
+  // Seed 000: ε = (0.5, 0, 0, 0.87) to two decimals.
+  const double expected[] = {0.5, 0.0, 0.0, 0.87};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(q[i].get<double>(), expected[i], 0.005) << i;
+  // The slide matrix is off orthonormal by ~0.007: accepted, with a warning saying so.
+  EXPECT_NE(r.err.find("off orthonormal by 0.007"), std::string::npos) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1u);
+}
+
+TEST(Convert, PlainOutputNamesTheBranchAndTheExactAnswer) {
+  const CommandResult r = convert({"--from", "axis-angle", "--to", "quaternion", "1", "0", "0",
+                                   "60"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("0.5000000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0.8660254"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("branch eps4"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(Convert, GimbalLockSaysWhichCombinationIsDetermined) {
+  // Seed 000 at β = +90°, α = 40°, γ = 15°: only α−γ = 25° is determined.
+  auto j = convertJson({"--from", "euler:ZYX", "--to", "euler:ZYX", "40", "90", "15"});
+  const auto& e = j.at("euler");
+  EXPECT_EQ(e.at("seq"), "ZYX");
+  EXPECT_TRUE(e.at("gimbal_lock").get<bool>());
+  EXPECT_EQ(e.at("determined").at("combination"), "alpha-gamma");
+  EXPECT_NEAR(e.at("determined").at("value").get<double>(), 25.0, 1e-9);
+  EXPECT_NEAR(e.at("angles")[2].get<double>(), 0.0, 1e-12);  // the member with γ = 0
+
+  j = convertJson({"--from", "euler:ZYX", "--to", "euler:ZYX", "40", "-90", "15"});
+  EXPECT_EQ(j.at("euler").at("determined").at("combination"), "alpha+gamma");
+  EXPECT_NEAR(j.at("euler").at("determined").at("value").get<double>(), 55.0, 1e-9);
+
+  const CommandResult plain =
+      convert({"--from", "euler:ZYX", "--to", "euler:ZYX", "40", "90", "15"});
+  EXPECT_NE(plain.out.find("GIMBAL LOCK: only α−γ = 25.0000000° is determined"),
+            std::string::npos)
+      << plain.out;
+}
+
+TEST(Convert, JsonHoldsOnlyTheRequestedKeysAndMatchesTheLibrary) {
+  const auto j = convertJson({"--from", "euler:zyx", "--to", "matrix,quaternion,axis-angle",
+                              "-30", "10", "5"});
+  EXPECT_EQ(j.size(), 3u);
+  EXPECT_FALSE(j.contains("euler"));
+
+  const auto seq = *EulerSequence::parse("zyx");
+  const Eigen::Matrix3d R =
+      eulerToMatrix(seq, Eigen::Vector3d(deg2rad(-30), deg2rad(10), deg2rad(5)));
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["matrix"][r][c].get<double>(), R(r, c), 1e-15);
+  }
+  const Eigen::Vector4d q = fromActiveRobust(R).params.toVector();
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(j["quaternion"][i].get<double>(), q[i], 1e-15);
+  const auto aa = fromActiveRobust(R).params.toAxisAngle();
+  EXPECT_NEAR(j["axis_angle"]["angle"].get<double>(), rad2deg(aa.angle), 1e-12);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(j["axis_angle"]["axis"][i].get<double>(), aa.axis[i], 1e-15);
+  }
+}
+
+TEST(Convert, AllListsEveryRepresentationAndEverySequence) {
+  const auto j = convertJson({"--from", "quaternion", "--to", "all", "0.1", "0.2", "0.3",
+                              std::to_string(std::sqrt(1 - 0.14))});
+  ASSERT_TRUE(j.contains("matrix") && j.contains("quaternion") && j.contains("axis_angle"));
+  ASSERT_EQ(j.at("euler").size(), 24u);
+  const Eigen::Matrix3d R = EulerParams::fromVector({0.1, 0.2, 0.3, std::sqrt(1 - 0.14)})
+                                .toActive();
+  for (const auto& e : j.at("euler")) {
+    const auto seq = *EulerSequence::parse(e.at("seq").get<std::string>());
+    const Eigen::Vector3d a(deg2rad(e["angles"][0].get<double>()),
+                            deg2rad(e["angles"][1].get<double>()),
+                            deg2rad(e["angles"][2].get<double>()));
+    EXPECT_LT((eulerToMatrix(seq, a) - R).cwiseAbs().maxCoeff(), 1e-9) << seq.name();
+  }
+}
+
+TEST(Convert, PassiveReadsAndPrintsTheTranspose) {
+  const auto active = convertJson({"--from", "axis-angle", "--to", "matrix", "0", "0", "1", "30"});
+  const auto passive =
+      convertJson({"--from", "axis-angle", "--to", "matrix", "--passive", "0", "0", "1", "30"});
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(active["matrix"][r][c], passive["matrix"][c][r]);
+  }
+  // A passive matrix read back gives the same quaternion as the active one.
+  std::vector<std::string> args = {"--from", "matrix", "--passive", "--to", "quaternion"};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) args.push_back(passive["matrix"][r][c].dump());
+  }
+  const auto q = convertJson(args).at("quaternion");
+  EXPECT_NEAR(q[2].get<double>(), std::sin(deg2rad(15)), 1e-15);
+  EXPECT_NEAR(q[3].get<double>(), std::cos(deg2rad(15)), 1e-15);
+}
+
+TEST(Convert, ScalarFirstAndRadians) {
+  const auto j = convertJson({"--from", "quaternion", "--scalar-first", "--radians", "--to",
+                              "axis-angle", std::to_string(std::cos(0.25)), "0",
+                              std::to_string(std::sin(0.25)), "0"});
+  EXPECT_NEAR(j["axis_angle"]["angle"].get<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(j["axis_angle"]["axis"][1].get<double>(), 1.0, 1e-12);
+}
+
+TEST(Convert, SlightlyOffQuaternionIsNormalisedWithAWarning) {
+  const CommandResult r =
+      convert({"--from", "quaternion", "--to", "quaternion", "--json", "0", "0", "0", "1.005"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("normalising"), std::string::npos) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["quaternion"][3].get<double>(), 1.0, 1e-15);
+}
+
+TEST(Convert, LargeDeviationsNeedTheRepairFlags) {
+  const std::vector<std::string> far = {"1", "0", "0", "0", "0.5", "-0.9", "0", "0.9", "0.5"};
+  std::vector<std::string> args = {"--from", "matrix", "--to", "quaternion"};
+  args.insert(args.end(), far.begin(), far.end());
+  EXPECT_EQ(convert(args).exitCode, 2);
+  args.push_back("--orthonormalize");
+  EXPECT_EQ(convert(args).exitCode, 0);
+
+  EXPECT_EQ(convert({"--from", "quaternion", "--to", "matrix", "0", "0", "0", "2"}).exitCode, 2);
+  EXPECT_EQ(
+      convert({"--from", "quaternion", "--to", "matrix", "--normalize", "0", "0", "0", "2"})
+          .exitCode,
+      0);
+}
+
+struct BadInput {
+  const char* name;
+  std::vector<std::string> args;
+  const char* messagePart;
+};
+
+class ConvertBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(ConvertBadInput, OneLineOnStderrExit2NothingOnStdout) {
+  const CommandResult r = convert(GetParam().args);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find(GetParam().messagePart), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ConvertBadInput,
+    ::testing::Values(
+        BadInput{"WrongCount", {"--from", "euler:ZYX", "--to", "matrix", "1", "2"}, "takes 3"},
+        BadInput{"NotANumber", {"--from", "euler:ZYX", "--to", "matrix", "1", "x", "3"},
+                 "'x' is not a number"},
+        BadInput{"NaN", {"--from", "euler:ZYX", "--to", "matrix", "1", "nan", "3"}, "finite"},
+        BadInput{"Inf", {"--from", "euler:ZYX", "--to", "matrix", "1", "2", "-inf"}, "finite"},
+        BadInput{"UnknownKind", {"--from", "rodrigues", "--to", "matrix", "1", "2", "3"},
+                 "valid: matrix, euler:SEQ, quaternion, axis-angle"},
+        BadInput{"UnknownTarget", {"--from", "euler:ZYX", "--to", "matrix,foo", "1", "2", "3"},
+                 "unknown kind 'foo'"},
+        BadInput{"UnknownSequence", {"--from", "euler:ZZY", "--to", "matrix", "1", "2", "3"},
+                 "XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz"},
+        BadInput{"MixedCaseSequence", {"--from", "euler:Zyx", "--to", "matrix", "1", "2", "3"},
+                 "unknown Euler sequence 'Zyx'"},
+        BadInput{"Reflection",
+                 {"--from", "matrix", "--to", "quaternion", "-1", "0", "0", "0", "1", "0", "0",
+                  "0", "1"},
+                 "a reflection, not a rotation"},
+        BadInput{"Singular",
+                 {"--from", "matrix", "--to", "quaternion", "0", "0", "0", "0", "0", "0", "0",
+                  "0", "0"},
+                 "a reflection, not a rotation"},
+        BadInput{"ZeroQuaternion", {"--from", "quaternion", "--to", "matrix", "0", "0", "0", "0"},
+                 "zero quaternion"},
+        BadInput{"ZeroAxis", {"--from", "axis-angle", "--to", "matrix", "0", "0", "0", "10"},
+                 "nonzero"},
+        BadInput{"MissingTo", {"--from", "matrix"}, "--to is required"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Convert, HelpDocumentsKindsAndTheWorkedExample) {
+  const CommandResult r = runCommand(GIMBAL_LAB_EXE, {"convert", "--help"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("1 0 0  0 0.5 -0.87  0 0.87 0.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--scalar-first"), std::string::npos);
+  const CommandResult top = runCommand(GIMBAL_LAB_EXE, {"--help"});
+  EXPECT_EQ(top.exitCode, 0);
+  EXPECT_NE(top.out.find("convert"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gimbal
