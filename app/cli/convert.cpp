@@ -156,10 +156,10 @@ void addQuaternion(Output& out, const Eigen::Matrix3d& R) {
   const Eigen::Vector4d e = ex.params.toVector();
   out.text << "quaternion (Euler parameters, scalar last: ε1 ε2 ε3 ε4)\n"
            << "  " << formatRow({e[0], e[1], e[2], e[3]}) << '\n'
-           << "  robust extraction used branch " << toString(ex.branch)
-           << ": the largest of 4ε1², 4ε2², 4ε3², 4ε4² = "
-           << formatRow({ex.candidates[0], ex.candidates[1], ex.candidates[2],
-                         ex.candidates[3]})
+           << "  robust extraction: branch " << toString(ex.branch)
+           << ", the largest of the candidates 4ε1², 4ε2², 4ε3², 4ε4²\n"
+           << "  " << formatRow({ex.candidates[0], ex.candidates[1], ex.candidates[2],
+                                 ex.candidates[3]})
            << '\n';
   out.json["quaternion"] = {e[0], e[1], e[2], e[3]};
 }
@@ -174,7 +174,7 @@ void addAxisAngle(Output& out, const Eigen::Matrix3d& R, const Options& opt) {
 }
 
 std::string describe(const EulerSequence& seq) {
-  static const char* const kAxisNames[] = {"X", "Y", "Z"};
+  static const char* const kAxisNames[] = {"x", "y", "z"};
   static const char* const kAngles[] = {"α", "β", "γ"};
   // Extrinsic "xyz" (α, β, γ) is intrinsic "ZYX" with the angles reversed: Rz(γ)·Ry(β)·Rx(α).
   const EulerSequence in = seq.toIntrinsic();
@@ -311,7 +311,15 @@ EXAMPLES
     gimbal-lab convert --from axis-angle --to all --json 0 0 1 30
   Spacecraft-style passive matrix from a scalar-first quaternion:
     gimbal-lab convert --from quaternion --scalar-first --to matrix --passive 0.9659258 0 0 0.2588190)");
-  cmd->callback([opt] { runConvert(*opt); });
+  // "-inf" or "-x" look like options to CLI11; keep them so that the error says what they are.
+  cmd->allow_extras();
+  cmd->callback([opt, cmd] {
+    for (const std::string& extra : cmd->remaining()) {
+      parseFiniteNumber(extra);  // throws "not a number" / "not a finite number"
+      throw UsageError("unexpected argument '" + extra + "'");
+    }
+    runConvert(*opt);
+  });
 }
 
 }  // namespace gimbal::cli

@@ -44,7 +44,7 @@ TEST(Convert, SeedsWorkedExampleFromTheSlide) {
   const double expected[] = {0.5, 0.0, 0.0, 0.87};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(q[i].get<double>(), expected[i], 0.005) << i;
   // The slide matrix is off orthonormal by ~0.007: accepted, with a warning saying so.
-  EXPECT_NE(r.err.find("off orthonormal by 0.007"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("off orthonormal by 0.0069"), std::string::npos) << r.err;
   EXPECT_EQ(lineCount(r.err), 1u);
 }
 
@@ -101,12 +101,12 @@ TEST(Convert, JsonHoldsOnlyTheRequestedKeysAndMatchesTheLibrary) {
 }
 
 TEST(Convert, AllListsEveryRepresentationAndEverySequence) {
-  const auto j = convertJson({"--from", "quaternion", "--to", "all", "0.1", "0.2", "0.3",
-                              std::to_string(std::sqrt(1 - 0.14))});
+  const auto j = convertJson({"--from", "quaternion", "--normalize", "--to", "all", "1", "2",
+                              "3", "4"});
   ASSERT_TRUE(j.contains("matrix") && j.contains("quaternion") && j.contains("axis_angle"));
   ASSERT_EQ(j.at("euler").size(), 24u);
-  const Eigen::Matrix3d R = EulerParams::fromVector({0.1, 0.2, 0.3, std::sqrt(1 - 0.14)})
-                                .toActive();
+  const Eigen::Matrix3d R =
+      EulerParams::fromVector(Eigen::Vector4d(1, 2, 3, 4).normalized()).toActive();
   for (const auto& e : j.at("euler")) {
     const auto seq = *EulerSequence::parse(e.at("seq").get<std::string>());
     const Eigen::Vector3d a(deg2rad(e["angles"][0].get<double>()),
@@ -168,6 +168,7 @@ struct BadInput {
   const char* name;
   std::vector<std::string> args;
   const char* messagePart;
+  friend void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
 };
 
 class ConvertBadInput : public ::testing::TestWithParam<BadInput> {};

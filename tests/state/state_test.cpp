@@ -47,10 +47,12 @@ void expectSame(const AppState& a, const AppState& b) {
   EXPECT_EQ(a.gammaDeg, b.gammaDeg);
   EXPECT_EQ(a.passiveMatrix, b.passiveMatrix);
   EXPECT_EQ(a.autoCamera, b.autoCamera);
-  EXPECT_EQ(a.camera.eye, b.camera.eye);
-  EXPECT_EQ(a.camera.target, b.camera.target);
-  EXPECT_EQ(a.camera.up, b.camera.up);
-  EXPECT_EQ(a.camera.fovYDegrees, b.camera.fovYDegrees);
+  if (!a.autoCamera) {  // an automatic camera is placed by the scene; its fields are unused
+    EXPECT_EQ(a.camera.eye, b.camera.eye);
+    EXPECT_EQ(a.camera.target, b.camera.target);
+    EXPECT_EQ(a.camera.up, b.camera.up);
+    EXPECT_EQ(a.camera.fovYDegrees, b.camera.fovYDegrees);
+  }
   EXPECT_EQ(a.showPanels, b.showPanels);
 }
 
