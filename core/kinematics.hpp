@@ -19,6 +19,7 @@ struct EulerRates {
 // Euler-angle rates from body ω for any sequence: solves
 // α̇ a1 + β̇ a2 + γ̇ a3 = R ω_body (§1, §4). For ZYX this is α̇ = (q sγ + r cγ)/cβ, ...
 // Reports `singular` when |det[a1 a2 a3]| < tolerance instead of returning inf/NaN.
+// `angles` and `rates` are in the order the sequence is written (extrinsic too).
 EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
                       const Eigen::Vector3d& omegaBody, double tolerance = 1e-12);
 

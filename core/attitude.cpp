@@ -1,0 +1,83 @@
+#include "attitude.hpp"
+
+#include <cmath>
+
+#include "kinematics.hpp"
+
+namespace gimbal {
+
+namespace {
+
+// The equilibrium the law steers η_e towards: +1 for the plain law, sign(η_e) with the
+// short-way variant (§5).
+double targetEta(const AttitudeController& c, const EulerParams& qe) {
+  return c.useSignEta && qe.eta < 0.0 ? -1.0 : 1.0;
+}
+
+struct StateDerivative {
+  Eigen::Vector4d qDot;
+  Eigen::Vector3d omegaDot;
+};
+
+// I ω̇ + ω×Iω = u and eq. 9.
+StateDerivative derivative(const RigidBody& body, const AttitudeController& c,
+                           const AttitudeState& s) {
+  const Eigen::Vector3d u = c.torque(s);
+  const Eigen::Vector3d Iw = body.inertia * s.omega;
+  return {quaternionRate(s.q, s.omega), body.inertia.ldlt().solve(u - s.omega.cross(Iw))};
+}
+
+AttitudeState advance(const AttitudeState& s, const StateDerivative& d, double h) {
+  return {EulerParams::fromVector(s.q.toVector() + h * d.qDot), s.omega + h * d.omegaDot};
+}
+
+}  // namespace
+
+Eigen::Vector3d AttitudeController::torque(const AttitudeState& s) const {
+  const EulerParams qe = errorQuaternion(s.q, desired);
+  return -Kd * s.omega - k * targetEta(*this, qe) * qe.eps;
+}
+
+double lyapunov(const RigidBody& body, const AttitudeController& c, const AttitudeState& s) {
+  const EulerParams qe = errorQuaternion(s.q, c.desired);
+  const double etaOffset = qe.eta - targetEta(c, qe);
+  return 0.5 * s.omega.dot(body.inertia * s.omega) +
+         c.k * (qe.eps.squaredNorm() + etaOffset * etaOffset);
+}
+
+double lyapunovRate(const AttitudeController& c, const AttitudeState& s) {
+  return -s.omega.dot(c.Kd * s.omega);
+}
+
+AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
+                           const AttitudeState& s, double h) {
+  const StateDerivative k1 = derivative(body, c, s);
+  const StateDerivative k2 = derivative(body, c, advance(s, k1, h / 2));
+  const StateDerivative k3 = derivative(body, c, advance(s, k2, h / 2));
+  const StateDerivative k4 = derivative(body, c, advance(s, k3, h));
+  const StateDerivative mean{(k1.qDot + 2 * k2.qDot + 2 * k3.qDot + k4.qDot) / 6,
+                             (k1.omegaDot + 2 * k2.omegaDot + 2 * k3.omegaDot + k4.omegaDot) / 6};
+  AttitudeState next = advance(s, mean, h);
+  next.q = next.q.normalized();
+  return next;
+}
+
+SimulationResult simulateAttitude(const RigidBody& body, const AttitudeController& c,
+                                  const AttitudeState& initial, double h, double duration) {
+  SimulationResult result;
+  AttitudeState s = initial;
+  double t = 0.0;
+  result.samples.push_back({t, s, lyapunov(body, c, s)});
+  const int steps = static_cast<int>(std::ceil(duration / h - 1e-9));
+  for (int n = 0; n < steps; ++n) {
+    const AttitudeState next = stepAttitude(body, c, s, h);
+    // Trapezoidal rule for ∫|ω| dt.
+    result.angleTurned += 0.5 * h * (s.omega.norm() + next.omega.norm());
+    s = next;
+    t = (n + 1) * h;
+    result.samples.push_back({t, s, lyapunov(body, c, s)});
+  }
+  return result;
+}
+
+}  // namespace gimbal

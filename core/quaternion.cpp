@@ -1,0 +1,174 @@
+#include "quaternion.hpp"
+
+#include <cmath>
+
+namespace gimbal {
+
+EulerParams EulerParams::fromVector(const Eigen::Vector4d& v) { return {v.head<3>(), v[3]}; }
+
+Eigen::Vector4d EulerParams::toVector() const { return {eps[0], eps[1], eps[2], eta}; }
+
+double EulerParams::norm() const { return toVector().norm(); }
+
+EulerParams EulerParams::normalized() const { return fromVector(toVector().normalized()); }
+
+EulerParams EulerParams::canonical() const { return eta < 0.0 ? EulerParams{-eps, -eta} : *this; }
+
+Eigen::Matrix3d EulerParams::toActive() const {
+  // The whole 3×3 form of §3 (seed 000), with the third row that the OCR cut off.
+  const double e1 = eps[0], e2 = eps[1], e3 = eps[2], e4 = eta;
+  Eigen::Matrix3d R;
+  R << 1 - 2 * e2 * e2 - 2 * e3 * e3, 2 * (e1 * e2 - e3 * e4), 2 * (e1 * e3 + e2 * e4),
+      2 * (e1 * e2 + e3 * e4), 1 - 2 * e1 * e1 - 2 * e3 * e3, 2 * (e2 * e3 - e1 * e4),
+      2 * (e1 * e3 - e2 * e4), 2 * (e2 * e3 + e1 * e4), 1 - 2 * e1 * e1 - 2 * e2 * e2;
+  return R;
+}
+
+Eigen::Matrix3d EulerParams::toPassive() const {
+  // Seed 002 eq. 5: C = (1 − 2εᵀε)·1 + 2εεᵀ − 2ηε×.
+  return (1 - 2 * eps.squaredNorm()) * Eigen::Matrix3d::Identity() + 2 * eps * eps.transpose() -
+         2 * eta * skew(eps);
+}
+
+EulerParams EulerParams::fromAxisAngle(const Eigen::Vector3d& axis, double angle) {
+  return {axis.normalized() * std::sin(angle / 2), std::cos(angle / 2)};
+}
+
+EulerParams::AxisAngle EulerParams::toAxisAngle() const {
+  const EulerParams c = canonical();
+  const double s = c.eps.norm();
+  // atan2 keeps the angle accurate near 0 and π, where acos(η) or asin(|ε|) would not.
+  const double angle = 2 * std::atan2(s, c.eta);
+  if (s == 0.0) return {Eigen::Vector3d::UnitX(), 0.0};
+  return {c.eps / s, angle};
+}
+
+Eigen::Quaterniond EulerParams::toEigen() const {
+  return Eigen::Quaterniond(eta, eps[0], eps[1], eps[2]);
+}
+
+EulerParams EulerParams::fromEigen(const Eigen::Quaterniond& q) { return {q.vec(), q.w()}; }
+
+EulerParams operator*(const EulerParams& a, const EulerParams& b) {
+  // Seed 002's eq. 7–8 is exactly the Hamilton product.
+  return composePassive(a, b);
+}
+
+std::string_view toString(ExtractionBranch b) {
+  switch (b) {
+    case ExtractionBranch::Eps1:
+      return "eps1";
+    case ExtractionBranch::Eps2:
+      return "eps2";
+    case ExtractionBranch::Eps3:
+      return "eps3";
+    case ExtractionBranch::Eps4:
+      break;
+  }
+  return "eps4";
+}
+
+RobustExtraction fromActiveRobust(const Eigen::Matrix3d& R) {
+  const double r11 = R(0, 0), r22 = R(1, 1), r33 = R(2, 2);
+  const Eigen::Vector4d candidates(1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33,
+                                   1 + r11 + r22 + r33);
+  int largest = 0;
+  candidates.maxCoeff(&largest);
+  // The lemma of §3: the largest |εi| is at least ½, so dividing by 4εi is safe.
+  const double big = std::sqrt(candidates[largest]) / 2;
+  const double d = 4 * big;
+  const double sum12 = R(1, 0) + R(0, 1), sum13 = R(2, 0) + R(0, 2), sum23 = R(2, 1) + R(1, 2);
+  const double dif1 = R(2, 1) - R(1, 2), dif2 = R(0, 2) - R(2, 0), dif3 = R(1, 0) - R(0, 1);
+  Eigen::Vector4d e;
+  switch (largest) {
+    case 0:
+      e << big, sum12 / d, sum13 / d, dif1 / d;
+      break;
+    case 1:
+      e << sum12 / d, big, sum23 / d, dif2 / d;
+      break;
+    case 2:
+      e << sum13 / d, sum23 / d, big, dif3 / d;
+      break;
+    default:
+      e << dif1 / d, dif2 / d, dif3 / d, big;
+      break;
+  }
+  return {EulerParams::fromVector(e.normalized()).canonical(),
+          static_cast<ExtractionBranch>(largest), candidates};
+}
+
+RobustExtraction fromPassiveRobust(const Eigen::Matrix3d& C) {
+  return fromActiveRobust(C.transpose());
+}
+
+EulerParams fromActiveTrace(const Eigen::Matrix3d& R) {
+  const double e4 = std::sqrt(1 + R.trace()) / 2;
+  return {Eigen::Vector3d(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)) / (4 * e4), e4};
+}
+
+EulerParams fromZXZ(double alpha, double beta, double gamma) {
+  // §3 (seed 000): the closed form for intrinsic ZXZ.
+  const double sb = std::sin(beta / 2), cb = std::cos(beta / 2);
+  const double diff = (alpha - gamma) / 2, sum = (alpha + gamma) / 2;
+  return {Eigen::Vector3d(sb * std::cos(diff), sb * std::sin(diff), cb * std::sin(sum)),
+          cb * std::cos(sum)};
+}
+
+EulerParams fromEuler(const EulerSequence& seq, const Eigen::Vector3d& angles) {
+  EulerParams turn[3];
+  for (int n = 0; n < 3; ++n)
+    turn[n] = EulerParams::fromAxisAngle(Eigen::Vector3d::Unit(seq.axes[n]), angles[n]);
+  // Same order of factors as eulerToMatrix: extrinsic turns multiply from the left.
+  return seq.intrinsic ? turn[0] * turn[1] * turn[2] : turn[2] * turn[1] * turn[0];
+}
+
+EulerSolution toEuler(const EulerParams& q, const EulerSequence& seq, double lockTolerance) {
+  return matrixToEuler(seq, q.toActive(), lockTolerance);
+}
+
+Eigen::Matrix4d compositionQ(const EulerParams& q) {
+  Eigen::Matrix4d Q;
+  Q.topLeftCorner<3, 3>() = q.eta * Eigen::Matrix3d::Identity() - skew(q.eps);
+  Q.topRightCorner<3, 1>() = q.eps;
+  Q.bottomLeftCorner<1, 3>() = -q.eps.transpose();
+  Q(3, 3) = q.eta;
+  return Q;
+}
+
+Eigen::Matrix4d compositionQbar(const EulerParams& q) {
+  Eigen::Matrix4d Q;
+  Q.topLeftCorner<3, 3>() = q.eta * Eigen::Matrix3d::Identity() + skew(q.eps);
+  Q.topRightCorner<3, 1>() = q.eps;
+  Q.bottomLeftCorner<1, 3>() = -q.eps.transpose();
+  Q(3, 3) = q.eta;
+  return Q;
+}
+
+EulerParams composePassive(const EulerParams& q1, const EulerParams& q2) {
+  return {q2.eta * q1.eps + q1.eta * q2.eps + q1.eps.cross(q2.eps),
+          q1.eta * q2.eta - q1.eps.dot(q2.eps)};
+}
+
+EulerParams errorQuaternion(const EulerParams& q, const EulerParams& qDesired) {
+  return qDesired.conjugate() * q;
+}
+
+EulerParams slerp(const EulerParams& a, const EulerParams& b, double t) {
+  const Eigen::Vector4d va = a.toVector();
+  Eigen::Vector4d vb = b.toVector();
+  if (va.dot(vb) < 0.0) vb = -vb;  // ε and −ε are one rotation: take the shorter arc
+  // The half-angle between them, from atan2 so that it stays accurate when they are close.
+  const double theta = std::atan2((va - vb).norm(), (va + vb).norm()) * 2;
+  if (theta < 1e-12) return EulerParams::fromVector(((1 - t) * va + t * vb).normalized());
+  const double s = std::sin(theta);
+  return EulerParams::fromVector((std::sin((1 - t) * theta) * va + std::sin(t * theta) * vb) / s);
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
+  return S;
+}
+
+}  // namespace gimbal
