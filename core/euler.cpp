@@ -32,7 +32,9 @@ struct CanonicalAngles {
 // combination a ± c that the nearby lock keeps is read from the lower-left 2×2 block,
 // where it appears with the factor 1 ± sin b ≥ 1, and c follows from it.
 CanonicalAngles solveXYZ(const Eigen::Matrix3d& M) {
-  const double b = std::atan2(M(0, 2), std::hypot(M(1, 2), M(2, 2)));
+  // √ of the squares instead of std::hypot: the entries are at most 1, so nothing can
+  // overflow, and hypot's care costs more than the rest of the extraction.
+  const double b = std::atan2(M(0, 2), std::sqrt(M(1, 2) * M(1, 2) + M(2, 2) * M(2, 2)));
   const double a = std::atan2(-M(1, 2), M(2, 2));
   const bool plus = b >= 0.0;
   // M10 + M21 = (1 + sin b)·sin(a + c), M11 − M20 = (1 + sin b)·cos(a + c);
@@ -45,7 +47,7 @@ CanonicalAngles solveXYZ(const Eigen::Matrix3d& M) {
 
 // The same for proper Euler XYX; the middle angle is in [0, π], the factors are 1 ± cos b.
 CanonicalAngles solveXYX(const Eigen::Matrix3d& M) {
-  const double b = std::atan2(std::hypot(M(1, 0), M(2, 0)), M(0, 0));
+  const double b = std::atan2(std::sqrt(M(1, 0) * M(1, 0) + M(2, 0) * M(2, 0)), M(0, 0));
   const double a = std::atan2(M(1, 0), -M(2, 0));
   const bool plus = b <= kPi / 2;
   // M21 − M12 = (1 + cos b)·sin(a + c), M11 + M22 = (1 + cos b)·cos(a + c);
@@ -195,6 +197,10 @@ double distanceToLockDegrees(const EulerSequence& seq, double beta) {
 }
 
 double wrapAngle(double a) {
+  // The common cases, straight from atan2 or a sum of two such angles, without a division.
+  if (a > -kPi && a <= kPi) return a;
+  if (a > kPi && a <= 3 * kPi) return a - 2 * kPi;
+  if (a > -3 * kPi && a <= -kPi) return a + 2 * kPi;
   double r = std::remainder(a, 2 * kPi);
   if (r <= -kPi) r += 2 * kPi;
   return r;

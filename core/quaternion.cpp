@@ -1,5 +1,7 @@
 #include "quaternion.hpp"
 
+#include <array>
+
 #include <cmath>
 
 namespace gimbal {
@@ -15,12 +17,18 @@ EulerParams EulerParams::normalized() const { return fromVector(toVector().norma
 EulerParams EulerParams::canonical() const { return eta < 0.0 ? EulerParams{-eps, -eta} : *this; }
 
 Eigen::Matrix3d EulerParams::toActive() const {
-  // The whole 3×3 form of §3 (seed 000), with the third row that the OCR cut off.
+  // The whole 3×3 form of §3 (seed 000), with the third row that the OCR cut off:
+  // | 1−2ε2²−2ε3²  2(ε1ε2 − ε3ε4)  2(ε1ε3 + ε2ε4) | and so on. The doubled products are
+  // formed once, so that each entry costs one add.
   const double e1 = eps[0], e2 = eps[1], e3 = eps[2], e4 = eta;
+  const double d1 = 2 * e1, d2 = 2 * e2, d3 = 2 * e3;
+  const double e11 = e1 * d1, e22 = e2 * d2, e33 = e3 * d3;
+  const double e12 = e1 * d2, e13 = e1 * d3, e23 = e2 * d3;
+  const double e14 = e4 * d1, e24 = e4 * d2, e34 = e4 * d3;
   Eigen::Matrix3d R;
-  R << 1 - 2 * e2 * e2 - 2 * e3 * e3, 2 * (e1 * e2 - e3 * e4), 2 * (e1 * e3 + e2 * e4),
-      2 * (e1 * e2 + e3 * e4), 1 - 2 * e1 * e1 - 2 * e3 * e3, 2 * (e2 * e3 - e1 * e4),
-      2 * (e1 * e3 - e2 * e4), 2 * (e2 * e3 + e1 * e4), 1 - 2 * e1 * e1 - 2 * e2 * e2;
+  R << 1 - e22 - e33, e12 - e34, e13 + e24,  //
+      e12 + e34, 1 - e11 - e33, e23 - e14,   //
+      e13 - e24, e23 + e14, 1 - e11 - e22;
   return R;
 }
 
@@ -68,34 +76,59 @@ std::string_view toString(ExtractionBranch b) {
   return "eps4";
 }
 
-RobustExtraction fromActiveRobust(const Eigen::Matrix3d& R) {
+namespace {
+
+// The four candidates 4ε1², 4ε2², 4ε3², 4ε4² read off the diagonal (§3).
+std::array<double, 4> candidatesOf(const Eigen::Matrix3d& R) {
   const double r11 = R(0, 0), r22 = R(1, 1), r33 = R(2, 2);
-  const Eigen::Vector4d candidates(1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33,
-                                   1 + r11 + r22 + r33);
-  int largest = 0;
-  candidates.maxCoeff(&largest);
+  return {1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33, 1 + r11 + r22 + r33};
+}
+
+// Shepperd's "largest component first" (§3): ε from the largest candidate, and its index.
+Eigen::Vector4d largestComponentFirst(const Eigen::Matrix3d& R, int& largest) {
+  const std::array<double, 4> c = candidatesOf(R);
+  largest = 0;
+  for (int i = 1; i < 4; ++i) {
+    if (c[i] > c[largest]) largest = i;
+  }
   // The lemma of §3: the largest |εi| is at least ½, so dividing by 4εi is safe.
-  const double big = std::sqrt(candidates[largest]) / 2;
-  const double d = 4 * big;
+  const double big = std::sqrt(c[largest]) / 2;
+  const double inv = 1.0 / (4 * big);
   const double sum12 = R(1, 0) + R(0, 1), sum13 = R(2, 0) + R(0, 2), sum23 = R(2, 1) + R(1, 2);
   const double dif1 = R(2, 1) - R(1, 2), dif2 = R(0, 2) - R(2, 0), dif3 = R(1, 0) - R(0, 1);
-  Eigen::Vector4d e;
+  double e[4];
   switch (largest) {
     case 0:
-      e << big, sum12 / d, sum13 / d, dif1 / d;
+      e[0] = big, e[1] = sum12 * inv, e[2] = sum13 * inv, e[3] = dif1 * inv;
       break;
     case 1:
-      e << sum12 / d, big, sum23 / d, dif2 / d;
+      e[0] = sum12 * inv, e[1] = big, e[2] = sum23 * inv, e[3] = dif2 * inv;
       break;
     case 2:
-      e << sum13 / d, sum23 / d, big, dif3 / d;
+      e[0] = sum13 * inv, e[1] = sum23 * inv, e[2] = big, e[3] = dif3 * inv;
       break;
     default:
-      e << dif1 / d, dif2 / d, dif3 / d, big;
+      e[0] = dif1 * inv, e[1] = dif2 * inv, e[2] = dif3 * inv, e[3] = big;
       break;
   }
-  return {EulerParams::fromVector(e.normalized()).canonical(),
-          static_cast<ExtractionBranch>(largest), candidates};
+  // Finally ε4 ≥ 0 (§3). No renormalisation: for a rotation the result is unit to rounding.
+  const double sign = e[3] < 0 ? -1.0 : 1.0;
+  return {sign * e[0], sign * e[1], sign * e[2], sign * e[3]};
+}
+
+}  // namespace
+
+EulerParams fromActive(const Eigen::Matrix3d& R) {
+  int largest = 0;
+  return EulerParams::fromVector(largestComponentFirst(R, largest));
+}
+
+RobustExtraction fromActiveRobust(const Eigen::Matrix3d& R) {
+  int largest = 0;
+  const Eigen::Vector4d e = largestComponentFirst(R, largest);
+  const std::array<double, 4> c = candidatesOf(R);
+  return {EulerParams::fromVector(e), static_cast<ExtractionBranch>(largest),
+          Eigen::Vector4d(c[0], c[1], c[2], c[3])};
 }
 
 RobustExtraction fromPassiveRobust(const Eigen::Matrix3d& C) {

@@ -56,7 +56,9 @@ struct RobustExtraction {
   Eigen::Vector4d candidates;    // 4ε1², 4ε2², 4ε3², 4ε4² from the diagonal
 };
 
-// Robust "largest component first" extraction from an active R (§3).
+// Robust "largest component first" extraction from an active R (§3), canonical (ε4 ≥ 0).
+EulerParams fromActive(const Eigen::Matrix3d& R);
+// The same, also reporting the branch it chose and the four candidates, for teaching.
 RobustExtraction fromActiveRobust(const Eigen::Matrix3d& R);
 // The same from a passive C = Rᵀ.
 RobustExtraction fromPassiveRobust(const Eigen::Matrix3d& C);

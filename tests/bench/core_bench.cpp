@@ -40,7 +40,7 @@ void cycle(benchmark::State& state, const std::vector<Input>& inputs, F f) {
 }
 
 void MatrixToQuaternion_Core(benchmark::State& s) {
-  cycle(s, matrices(), [](const Eigen::Matrix3d& m) { return gimbal::fromActiveRobust(m); });
+  cycle(s, matrices(), [](const Eigen::Matrix3d& m) { return gimbal::fromActive(m); });
 }
 void MatrixToQuaternion_Eigen(benchmark::State& s) {
   cycle(s, matrices(), [](const Eigen::Matrix3d& m) { return Eigen::Quaterniond(m); });
