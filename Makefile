@@ -50,6 +50,13 @@ run: deps build
 	@echo; echo "== Near 180°: the robust extraction picks the largest component"
 	@$(GL) convert --from axis-angle --to quaternion 1 1 0 179.9
 
+# Regenerates the golden images on purpose (the tests never do). Look at each one before
+# committing it.
+screenshots: deps build
+	@for p in $$($(GL) snapshot --list-presets); do \
+	  $(GL) snapshot --preset $$p --width 1280 --height 720 -o screenshots/$$p.png || exit 1; \
+	done
+
 bench: deps build
 	./$(BUILD_DIR)/tests/bench/gimbal-bench
 

@@ -1,13 +1,35 @@
-# The UI state and its JSON file format, shared by the commands and the window.
-add_library(gimbal_state STATIC state_json.cpp atomic_file.cpp)
-target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# embed_files(<base path> <c++ namespace> <files...>): generates <base>.hpp/.cpp holding the
+# files' text (app/embed_files.cmake), so the executable runs from any directory.
+function(embed_files base namespace)
+  add_custom_command(
+    OUTPUT ${base}.hpp ${base}.cpp
+    COMMAND ${CMAKE_COMMAND} -DOUT=${base} -DNAMESPACE=${namespace} "-DFILES=${ARGN}"
+            -P ${PROJECT_SOURCE_DIR}/app/embed_files.cmake
+    DEPENDS ${ARGN} ${PROJECT_SOURCE_DIR}/app/embed_files.cmake
+    COMMENT "Embedding ${namespace}"
+    VERBATIM)
+endfunction()
+
+# The UI state, its JSON file format and the presets, shared by the commands and the window.
+file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.json)
+set(PRESETS_BASE ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_data)
+embed_files(${PRESETS_BASE} gimbal::presets ${PRESET_FILES})
+add_library(gimbal_state STATIC state_json.cpp atomic_file.cpp presets.cpp ${PRESETS_BASE}.cpp)
+target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gimbal_state PUBLIC gimbal_core PRIVATE nlohmann_json::nlohmann_json)
+
+add_subdirectory(render)
+add_subdirectory(scene)
+add_subdirectory(ui)
 
 add_executable(gimbal-lab
   main.cpp
   cli/convert.cpp
-  cli/numbers.cpp)
+  cli/numbers.cpp
+  cli/snapshot.cpp)
 target_include_directories(gimbal-lab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_state CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_state gimbal_render gimbal_scene
+                                         gimbal_ui CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

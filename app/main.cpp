@@ -3,7 +3,8 @@
 #include <iostream>
 
 #include "cli/convert.hpp"
-#include "cli/usage_error.hpp"
+#include "cli/snapshot.hpp"
+#include "cli/errors.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
       "(ε1 ε2 ε3 ε4, Hamilton products); Euler strings as in scipy (ZYX intrinsic, xyz\n"
       "extrinsic); angles in degrees unless --radians.");
   gimbal::cli::addConvertCommand(app);
+  gimbal::cli::addSnapshotCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -26,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const gimbal::cli::UsageError& e) {
     std::cerr << "gimbal-lab: " << e.what() << '\n';
     return gimbal::cli::kUsageExitCode;
+  } catch (const gimbal::cli::RuntimeFailure& e) {
+    std::cerr << "gimbal-lab: " << e.what() << '\n';
+    return gimbal::cli::kRuntimeExitCode;
   }
   return 0;
 }

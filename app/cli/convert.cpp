@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cli/numbers.hpp"
-#include "cli/usage_error.hpp"
+#include "cli/errors.hpp"
 #include "euler.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"

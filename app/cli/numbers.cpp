@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "cli/usage_error.hpp"
+#include "cli/errors.hpp"
 
 namespace gimbal::cli {
 

@@ -45,6 +45,7 @@ struct LineBatch {
   std::vector<LineVertex> vertices;
   float widthPx = 2.0f;
   bool depthTested = true;  // false: drawn on top of the meshes (axes, line of sight)
+  std::string tag;          // what the batch shows ("line-of-sight", ...), for tests and tools
 };
 
 // A text label anchored at a world point; the overlay draws it where it projects.

@@ -1,0 +1,228 @@
+// `gimbal-lab snapshot`: renders a preset or state headlessly to PNG, or a sweep of PNGs.
+// UI state → core model → scene → renderer → framebuffer → PNG, the window's path minus
+// the window.
+#include "cli/snapshot.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "cli/numbers.hpp"
+#include "cli/errors.hpp"
+#include "presets.hpp"
+#include "render/headless_renderer.hpp"
+#include "scene/build.hpp"
+#include "state_json.hpp"
+#include "ui/panels.hpp"
+
+namespace gimbal::cli {
+namespace {
+
+constexpr int kMinSize = 16;
+constexpr int kMaxSize = 8192;
+constexpr int kMaxSweepFrames = 10000;
+
+struct Options {
+  std::string preset;
+  std::string stateFile;
+  std::string scene;
+  std::optional<double> azimuth;
+  std::optional<double> elevation;
+  std::vector<std::string> euler;  // SEQ A B C
+  int width = 1280;
+  int height = 720;
+  bool noUi = false;
+  std::string backend = "auto";
+  std::string output;
+  std::string sweep;
+  bool listPresets = false;
+};
+
+// PARAM:FROM:TO:STEP, e.g. elevation:0:90:1. FROM and TO are both rendered.
+struct Sweep {
+  std::string parameter;
+  std::vector<double> values;
+};
+
+double* sweptField(AppState& s, const std::string& parameter) {
+  if (parameter == "azimuth") return &s.azimuthDeg;
+  if (parameter == "elevation") return &s.elevationDeg;
+  if (parameter == "alpha") return &s.alphaDeg;
+  if (parameter == "beta") return &s.betaDeg;
+  if (parameter == "gamma") return &s.gammaDeg;
+  return nullptr;
+}
+
+Sweep parseSweep(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
+  AppState probe;
+  if (parts.size() != 4 || !sweptField(probe, parts[0])) {
+    throw UsageError("--sweep takes PARAM:FROM:TO:STEP with PARAM one of azimuth, elevation, "
+                     "alpha, beta, gamma; got '" + text + "'");
+  }
+  const double from = parseFiniteNumber(parts[1]);
+  const double to = parseFiniteNumber(parts[2]);
+  const double step = parseFiniteNumber(parts[3]);
+  if (step == 0.0 || (to - from) * step < 0.0) {
+    throw UsageError("--sweep step " + parts[3] + " does not lead from " + parts[1] + " to " +
+                     parts[2]);
+  }
+  // A small slack so that 0:90:0.1 includes 90 despite rounding in the steps.
+  const double count = std::floor((to - from) / step + 1e-9) + 1.0;
+  if (count > kMaxSweepFrames) {
+    throw UsageError("--sweep would write " + formatNumber(count) + " frames; the limit is " +
+                     std::to_string(kMaxSweepFrames));
+  }
+  Sweep sweep{parts[0], {}};
+  for (int i = 0; i < static_cast<int>(count); ++i) sweep.values.push_back(from + i * step);
+  return sweep;
+}
+
+AppState resolveState(const Options& opt) {
+  AppState s;
+  try {
+    if (!opt.preset.empty()) s = stateFromJson(presetJson(opt.preset), s);
+    if (!opt.stateFile.empty()) s = loadStateFile(opt.stateFile, s);
+    if (opt.scene == "gunner") s.scene = SceneKind::Gunner;
+    if (opt.scene == "gimbal") s.scene = SceneKind::Gimbal;
+    if (opt.azimuth) s.azimuthDeg = *opt.azimuth;
+    if (opt.elevation) s.elevationDeg = *opt.elevation;
+    if (!opt.euler.empty()) {
+      s.sequence = opt.euler[0];
+      s.alphaDeg = parseFiniteNumber(opt.euler[1]);
+      s.betaDeg = parseFiniteNumber(opt.euler[2]);
+      s.gammaDeg = parseFiniteNumber(opt.euler[3]);
+    }
+    if (opt.noUi) s.showPanels = false;
+    validateState(s);
+  } catch (const StateError& e) {
+    throw UsageError(e.what());
+  } catch (const PresetError& e) {
+    throw UsageError(e.what());
+  }
+  return s;
+}
+
+class Snapshotter {
+ public:
+  explicit Snapshotter(platform::Backend backend) {
+    std::string error;
+    renderer_ = render::HeadlessRenderer::create(backend, error);
+    if (!renderer_) throw RuntimeFailure(error);
+  }
+
+  void write(const AppState& state, int width, int height, const std::string& path) {
+    const scene::Scene scene = scene::buildScene(state);
+    const std::function<void()> panels = [&state] {
+      ui::drawPanels(state, render::Overlay::bigFont());
+    };
+    std::string error;
+    const render::Image image =
+        renderer_->render(scene, width, height, state.showPanels ? &panels : nullptr, error);
+    if (image.width == 0) throw RuntimeFailure(error);
+    if (!render::writePng(image, path, error)) throw UsageError(error);
+  }
+
+  const char* backendName() const { return renderer_->backendName(); }
+
+ private:
+  std::unique_ptr<render::HeadlessRenderer> renderer_;
+};
+
+void runSnapshot(const Options& opt) {
+  if (opt.listPresets) {
+    for (const auto& name : presetNames()) std::cout << name << '\n';
+    return;
+  }
+  if (opt.output.empty()) throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
+  for (int size : {opt.width, opt.height}) {
+    if (size < kMinSize || size > kMaxSize) {
+      throw UsageError("--width and --height must be within " + std::to_string(kMinSize) + ".." +
+                       std::to_string(kMaxSize) + ", got " + std::to_string(size));
+    }
+  }
+  platform::Backend backend;
+  if (!platform::parseBackend(opt.backend, backend)) {
+    throw UsageError("unknown backend '" + opt.backend + "'; valid: osmesa, egl, auto");
+  }
+  const AppState state = resolveState(opt);
+  const std::optional<Sweep> sweep =
+      opt.sweep.empty() ? std::nullopt : std::optional<Sweep>(parseSweep(opt.sweep));
+  if (sweep) {
+    // Check every frame's state before rendering the first, so a bad range writes nothing.
+    for (double v : sweep->values) {
+      AppState frame = state;
+      *sweptField(frame, sweep->parameter) = v;
+      try {
+        validateState(frame);
+      } catch (const StateError& e) {
+        throw UsageError("--sweep " + sweep->parameter + " = " + formatNumber(v) + ": " +
+                         e.what());
+      }
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(opt.output, ec);
+    if (ec) throw UsageError("cannot create directory " + opt.output + ": " + ec.message());
+  }
+
+  Snapshotter snapshotter(backend);
+  if (!sweep) {
+    snapshotter.write(state, opt.width, opt.height, opt.output);
+    std::cout << "wrote " << opt.output << " (" << opt.width << "x" << opt.height << ", "
+              << snapshotter.backendName() << ")\n";
+    return;
+  }
+  for (std::size_t i = 0; i < sweep->values.size(); ++i) {
+    AppState frame = state;
+    *sweptField(frame, sweep->parameter) = sweep->values[i];
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%04zu.png", i);
+    snapshotter.write(frame, opt.width, opt.height,
+                      (std::filesystem::path(opt.output) / name).string());
+  }
+  std::cout << "wrote " << sweep->values.size() << " frames to " << opt.output << "/ ("
+            << sweep->parameter << " " << formatNumber(sweep->values.front()) << " .. "
+            << formatNumber(sweep->values.back()) << ", " << snapshotter.backendName()
+            << ")\n";
+}
+
+}  // namespace
+
+void addSnapshotCommand(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "snapshot", "Render a scene headlessly (OSMesa or EGL) to PNG, or a numbered PNG series.");
+  auto* preset = cmd->add_option("--preset", opt->preset, "start from a preset (--list-presets)");
+  cmd->add_option("--state", opt->stateFile, "start from a state file (JSON, see README)")
+      ->excludes(preset);
+  cmd->add_option("--scene", opt->scene, "gunner | gimbal")
+      ->check(CLI::IsMember({"gunner", "gimbal"}));
+  cmd->add_option("--azimuth", opt->azimuth, "gunner azimuth, degrees");
+  cmd->add_option("--elevation", opt->elevation, "gunner elevation in [-90, 90], degrees");
+  cmd->add_option("--euler", opt->euler, "SEQ A B C: gimbal sequence and angles, degrees")
+      ->expected(4);
+  cmd->add_option("--width", opt->width, "image width, 16..8192 (default 1280)");
+  cmd->add_option("--height", opt->height, "image height, 16..8192 (default 720)");
+  cmd->add_flag("--no-ui", opt->noUi, "leave out the ImGui panels");
+  cmd->add_option("--backend", opt->backend, "osmesa | egl | auto (default: OSMesa, then EGL)");
+  cmd->add_option("-o,--output", opt->output, "the PNG to write (a directory with --sweep)");
+  cmd->add_option("--sweep", opt->sweep,
+                  "PARAM:FROM:TO:STEP, PARAM = azimuth|elevation|alpha|beta|gamma: write "
+                  "frame-0000.png, frame-0001.png, ... into the -o directory");
+  cmd->add_flag("--list-presets", opt->listPresets, "list the presets and exit");
+  cmd->footer(R"(Flags override the preset's or state file's values. The output is written to a
+temporary file beside it and renamed, so a half-written PNG is never left behind.
+
+EXAMPLES
+  gimbal-lab snapshot --preset gunner-90 -o zenith.png
+  gimbal-lab snapshot --preset gimbal-zyx-lock --euler ZYX 40 -90 15 -o minus90.png
+  gimbal-lab snapshot --preset gunner-25 --sweep elevation:0:90:1 -o frames/)");
+  cmd->callback([opt] { runSnapshot(*opt); });
+}
+
+}  // namespace gimbal::cli

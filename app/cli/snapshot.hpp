@@ -1,0 +1,14 @@
+// `gimbal-lab snapshot`: headless PNG snapshots and sweeps.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace gimbal::cli {
+
+// Registers the `snapshot` subcommand on `app`. It throws UsageError on bad input and
+// RuntimeFailure when no headless backend can render.
+void addSnapshotCommand(CLI::App& app);
+
+}  // namespace gimbal::cli

@@ -1,0 +1,62 @@
+# The GL side of the app: context backends (app/platform), glad, the scene renderer, the
+# ImGui overlay and PNG output. One library, so the window and headless paths share it.
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# Only the headers: OSMesa and EGL are opened with dlopen, never linked (TOOLCHAIN.md).
+pkg_check_modules(OSMESA REQUIRED osmesa)
+pkg_check_modules(EGL REQUIRED egl)
+
+# glad from Debian's python3-glad, generated into the build dir. --reproducible keeps it
+# offline (TOOLCHAIN.md).
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --quiet --reproducible --api gl:core=3.3 --extensions=
+          --out-path ${GLAD_DIR} c
+  COMMENT "Generating the glad GL 3.3 core loader"
+  VERBATIM)
+add_library(gimbal_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(gimbal_glad PUBLIC ${GLAD_DIR}/include)
+set_target_properties(gimbal_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# GLSL sources from shaders/, embedded as raw string literals so the executable runs from
+# any directory.
+set(SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
+set(SHADER_FILES
+  ${SHADER_DIR}/background.vert ${SHADER_DIR}/background.frag
+  ${SHADER_DIR}/mesh.vert ${SHADER_DIR}/mesh.frag
+  ${SHADER_DIR}/line.vert ${SHADER_DIR}/line.geom ${SHADER_DIR}/line.frag)
+set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${SHADER_OUT}/shaders.hpp ${SHADER_OUT}/shaders.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${SHADER_OUT} "-DSHADERS=${SHADER_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+
+add_library(gimbal_render STATIC
+  ${PROJECT_SOURCE_DIR}/app/platform/gl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/platform/osmesa_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/platform/egl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/platform/glfw_context.cpp
+  camera.cpp
+  framebuffer.cpp
+  gl_program.cpp
+  renderer.cpp
+  imgui_impl_opengl3_glad.cpp
+  overlay.cpp
+  image.cpp
+  headless_renderer.cpp
+  ${SHADER_OUT}/shaders.cpp)
+target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR}/app
+                           PRIVATE ${SHADER_OUT} ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
+# The backend source includes "imgui_impl_opengl3.h" from its own folder's headers.
+set_source_files_properties(imgui_impl_opengl3_glad.cpp PROPERTIES
+  INCLUDE_DIRECTORIES /usr/include/imgui/backends)
+target_link_libraries(gimbal_render
+  PUBLIC Eigen3::Eigen PkgConfig::IMGUI
+  PRIVATE gimbal_glad gimbal_state glfw PNG::PNG ${CMAKE_DL_LIBS})

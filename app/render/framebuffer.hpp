@@ -1,0 +1,42 @@
+// The framebuffer the app owns: a multisampled colour+depth target that the scene and the
+// overlay draw into, resolved into a single-sample one before read-back or blit. Needs a
+// current GL context for its whole life.
+#pragma once
+
+#include "render/image.hpp"
+
+namespace gimbal::render {
+
+class Framebuffer {
+ public:
+  // A fixed sample count, so snapshots are reproducible across machines and runs.
+  static constexpr int kSamples = 4;
+
+  Framebuffer() = default;
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // (Re)allocates the storage when the size changes; cheap when it does not. Returns false
+  // with `error` if GL rejects the size (e.g. above GL_MAX_RENDERBUFFER_SIZE).
+  bool resize(int width, int height, std::string& error);
+  // Binds the multisampled target for drawing and sets the viewport to cover it.
+  void bind() const;
+  // Resolves the samples and reads the pixels back, top row first.
+  Image read() const;
+  // Resolves and copies the pixels to the default framebuffer (the window).
+  void blitToScreen(int screenWidth, int screenHeight) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  void resolve() const;
+  void release();
+
+  int width_ = 0, height_ = 0;
+  unsigned msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
+  unsigned resolveFbo_ = 0, resolveColor_ = 0;
+};
+
+}  // namespace gimbal::render

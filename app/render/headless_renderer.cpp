@@ -1,0 +1,59 @@
+#include "render/headless_renderer.hpp"
+
+#include <glad/gl.h>
+
+#include <cstdio>
+
+namespace gimbal::render {
+
+std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(
+    platform::Backend backend, std::string& error, const OverlayOptions& overlay,
+    const platform::HeadlessLibraries& libraries) {
+  std::unique_ptr<HeadlessRenderer> headless(new HeadlessRenderer());
+  headless->context_ = platform::createHeadless(backend, error, libraries);
+  if (!headless->context_) return nullptr;
+  headless->glRenderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  headless->renderer_ = Renderer::create(error);
+  if (!headless->renderer_) return nullptr;
+  headless->overlay_ = Overlay::create(overlay, error);
+  if (!headless->overlay_) return nullptr;
+  headless->framebuffer_ = std::make_unique<Framebuffer>();
+  return headless;
+}
+
+HeadlessRenderer::~HeadlessRenderer() {
+  // The GL objects below are deleted in this context, so it must be current.
+  std::string ignored;
+  if (context_) context_->activate(ignored);
+  framebuffer_.reset();
+  overlay_.reset();
+  renderer_.reset();
+}
+
+Image HeadlessRenderer::render(const scene::Scene& scene, int width, int height,
+                               const std::function<void()>* panels, std::string& error) {
+  if (!context_->activate(error) || !framebuffer_->resize(width, height, error)) return {};
+  renderer_->draw(scene, *framebuffer_);
+  // Settling frames first: ImGui lays out new windows a frame or two late (TOOLCHAIN.md).
+  for (bool capture : {false, false, true}) {
+    overlay_->beginFrame(width, height);
+    if (panels) (*panels)();
+    overlay_->drawLabels(scene, width, height);
+    if (capture) {
+      overlay_->endFrame();
+    } else {
+      overlay_->discardFrame();
+    }
+  }
+  Image image = framebuffer_->read();
+  // One check per frame: cheap, and it turns a silent GL mistake into a failed render.
+  if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {
+    char text[64];
+    std::snprintf(text, sizeof text, "OpenGL error 0x%04X while rendering", glError);
+    error = text;
+    return {};
+  }
+  return image;
+}
+
+}  // namespace gimbal::render

@@ -1,0 +1,59 @@
+// One-call headless rendering for `gimbal-lab snapshot` and sweeps: a headless context, the
+// renderer, the overlay and one framebuffer, reused from frame to frame.
+//
+//   std::string error;
+//   auto renderer = HeadlessRenderer::create(platform::Backend::Auto, error);
+//   if (!renderer) { /* print error, exit */ }
+//   std::function<void()> panels = [&] { /* ImGui::Begin ... */ };
+//   Image image = renderer->render(scene, 1280, 720, &panels, error);  // nullptr: no panels
+//   if (image.width == 0 || !writePng(image, "out.png", error)) { /* print error */ }
+//
+// ImGui keeps window state (position, size, collapsed) from render to render, as a window
+// would. For sweep frames to equal single snapshots, panel code should place and size its
+// windows itself (SetNextWindowPos with ImGuiCond_Always, ImGuiWindowFlags_AlwaysAutoResize).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "platform/gl_context.hpp"
+#include "render/framebuffer.hpp"
+#include "render/image.hpp"
+#include "render/overlay.hpp"
+#include "render/renderer.hpp"
+
+namespace gimbal::render {
+
+class HeadlessRenderer {
+ public:
+  // Null with `error` naming each backend tried and why when no context can be made, or
+  // the shader/font error.
+  static std::unique_ptr<HeadlessRenderer> create(
+      platform::Backend backend, std::string& error, const OverlayOptions& overlay = {},
+      const platform::HeadlessLibraries& libraries = {});
+  ~HeadlessRenderer();
+  HeadlessRenderer(const HeadlessRenderer&) = delete;
+  HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
+
+  // Draws `scene`, its labels and, if `panels` is not null, the ImGui panel code it runs,
+  // into a width×height image (rows top-down). Renders are byte-identical for equal input.
+  // Returns an empty image (width 0) with `error` if the size is not supported or GL
+  // reported an error.
+  Image render(const scene::Scene& scene, int width, int height,
+               const std::function<void()>* panels, std::string& error);
+
+  const char* backendName() const { return context_->name(); }   // "OSMesa" or "EGL"
+  const std::string& glRenderer() const { return glRenderer_; }  // e.g. "llvmpipe (...)"
+
+ private:
+  HeadlessRenderer() = default;
+
+  std::unique_ptr<platform::GlContext> context_;  // declared first: destroyed last
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<Overlay> overlay_;
+  std::unique_ptr<Framebuffer> framebuffer_;
+  std::string glRenderer_;
+};
+
+}  // namespace gimbal::render

@@ -1,0 +1,121 @@
+#include "render/overlay.hpp"
+
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <fstream>
+
+#include "render/camera.hpp"
+
+namespace gimbal::render {
+
+namespace {
+
+// Symbols the panels use beyond basic Latin; the whole Greek block is included so panel
+// code may use any letter.
+constexpr const char* kExtraGlyphs = u8"°±−×·²³√≈≤≥⊗←→↑↓ᵀ‖";
+const ImWchar kGreek[] = {0x0391, 0x03C9, 0};
+
+ImU32 toImColor(const Eigen::Vector4f& color) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(color.x(), color.y(), color.z(), color.w()));
+}
+
+}  // namespace
+
+std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::string& error) {
+  if (!std::ifstream(options.fontPath)) {
+    error = "font file " + options.fontPath +
+            " is missing (Debian package fonts-dejavu-core provides it)";
+    return nullptr;
+  }
+  std::unique_ptr<Overlay> overlay(new Overlay());
+  overlay->context_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(overlay->context_);  // CreateContext keeps an existing one current
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini in the working directory
+  io.LogFilename = nullptr;
+  io.UserData = overlay.get();
+  ImGui::StyleColorsDark();
+
+  ImFontGlyphRangesBuilder builder;
+  builder.AddRanges(io.Fonts->GetGlyphRangesDefault());
+  builder.AddRanges(kGreek);
+  builder.AddText(kExtraGlyphs);
+  builder.BuildRanges(&overlay->glyphRanges_);
+  ImFont* body = io.Fonts->AddFontFromFileTTF(options.fontPath.c_str(), options.fontPixels, nullptr,
+                                              overlay->glyphRanges_.Data);
+  overlay->bigFont_ = io.Fonts->AddFontFromFileTTF(options.fontPath.c_str(), options.bigFontPixels,
+                                                   nullptr, overlay->glyphRanges_.Data);
+  if (!body || !overlay->bigFont_ || !io.Fonts->Build()) {
+    error = "ImGui could not load the font " + options.fontPath;
+    return nullptr;
+  }
+  io.FontDefault = body;
+
+  if (options.window) {
+    overlay->glfwInput_ = ImGui_ImplGlfw_InitForOpenGL(options.window, true);
+    if (!overlay->glfwInput_) {
+      error = "ImGui's GLFW backend failed to initialise";
+      return nullptr;
+    }
+  }
+  overlay->rendererReady_ = ImGui_ImplOpenGL3_Init("#version 330 core");
+  if (!overlay->rendererReady_) {
+    error = "ImGui's OpenGL3 backend failed to initialise";
+    return nullptr;
+  }
+  return overlay;
+}
+
+Overlay::~Overlay() {
+  ImGui::SetCurrentContext(context_);
+  if (rendererReady_) ImGui_ImplOpenGL3_Shutdown();
+  if (glfwInput_) ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(context_);
+}
+
+void Overlay::beginFrame(int width, int height) {
+  ImGui::SetCurrentContext(context_);
+  ImGui_ImplOpenGL3_NewFrame();
+  if (glfwInput_) {
+    ImGui_ImplGlfw_NewFrame();
+  } else {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+    io.DeltaTime = 1.0f / 60.0f;  // fixed, so headless frames are reproducible
+  }
+  ImGui::NewFrame();
+}
+
+void Overlay::drawLabels(const scene::Scene& scene, int width, int height) {
+  ImDrawList* drawList = ImGui::GetForegroundDrawList();
+  const ImU32 shadow = IM_COL32(0, 0, 0, 200);
+  for (const scene::Label& label : scene.labels) {
+    Eigen::Vector2f pixel;
+    if (!projectToPixel(scene.camera, label.position, width, height, pixel)) continue;
+    const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
+    // Beside the anchor, centred vertically on it, with a dark shadow to read on any colour.
+    const ImVec2 at(pixel.x() + 6.0f, pixel.y() - size.y * 0.5f);
+    drawList->AddText(ImVec2(at.x + 1.5f, at.y + 1.5f), shadow, label.text.c_str());
+    drawList->AddText(at, toImColor(label.color), label.text.c_str());
+  }
+}
+
+void Overlay::endFrame() {
+  ImGui::SetCurrentContext(context_);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Overlay::discardFrame() {
+  ImGui::SetCurrentContext(context_);
+  ImGui::EndFrame();
+}
+
+ImFont* Overlay::bigFont() {
+  if (!ImGui::GetCurrentContext()) return nullptr;
+  const Overlay* overlay = static_cast<const Overlay*>(ImGui::GetIO().UserData);
+  return overlay ? overlay->bigFont_ : nullptr;
+}
+
+}  // namespace gimbal::render

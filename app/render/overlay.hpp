@@ -1,0 +1,64 @@
+// The ImGui overlay: owns the ImGui context, the DejaVu Sans fonts and the OpenGL3 backend,
+// and draws panels and scene labels into whatever framebuffer is bound (the same one as the
+// scene, so snapshots include the panels). Needs a current GL context for its whole life.
+//
+// A frame:  beginFrame(w, h) → panel code and drawLabels(...) → endFrame() draws it.
+// Headless, ImGui needs settling frames (TOOLCHAIN.md: the first frame lacks the resize grip;
+// measured here, the grip's pixels change once more on the second): run beginFrame, the
+// panels and discardFrame twice before the frame you capture, as HeadlessRenderer does.
+#pragma once
+
+#include <imgui.h>
+
+#include <memory>
+#include <string>
+
+#include "scene/scene.hpp"
+
+struct GLFWwindow;
+
+namespace gimbal::render {
+
+struct OverlayOptions {
+  std::string fontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  float fontPixels = 20.0f;     // body text, readable on a projector at 1280×720
+  float bigFontPixels = 44.0f;  // large readouts such as "Effective DOF"
+  // The window whose input drives ImGui (via ImGui_ImplGlfw); null for headless, where
+  // the display size comes from beginFrame and the time step is a fixed 1/60 s.
+  GLFWwindow* window = nullptr;
+};
+
+class Overlay {
+ public:
+  // Null with `error` if the font file is missing or the GL backend fails.
+  static std::unique_ptr<Overlay> create(const OverlayOptions& options, std::string& error);
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  // Starts an ImGui frame for a width×height framebuffer (the window's own size in window
+  // mode) and makes this overlay's ImGui context current for the panel code.
+  void beginFrame(int width, int height);
+  // Draws each label at the pixel its world point projects to, skipping those behind the
+  // camera. Call between beginFrame and endFrame.
+  void drawLabels(const scene::Scene& scene, int width, int height);
+  // Ends the frame and draws it into the bound framebuffer.
+  void endFrame();
+  // Ends the frame without drawing (a settling frame).
+  void discardFrame();
+
+  // The large font of the overlay whose frame is running; for panel code, e.g.
+  // ImGui::PushFont(Overlay::bigFont()). Null outside an overlay frame.
+  static ImFont* bigFont();
+
+ private:
+  Overlay() = default;
+
+  ImGuiContext* context_ = nullptr;
+  ImVector<ImWchar> glyphRanges_;  // must outlive the font atlas
+  ImFont* bigFont_ = nullptr;
+  bool glfwInput_ = false;
+  bool rendererReady_ = false;
+};
+
+}  // namespace gimbal::render

@@ -1,0 +1,5 @@
+#version 330 core
+in vec4 ribbonColor;
+out vec4 fragColor;
+
+void main() { fragColor = ribbonColor; }

@@ -1,0 +1,179 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "euler.hpp"
+#include "scene/build.hpp"
+#include "scene/models.hpp"
+#include "scene_queries.hpp"
+
+namespace gimbal::scene {
+namespace {
+
+using testing::batches;
+using testing::instancesOf;
+using testing::labelContaining;
+
+AppState gimbal(const std::string& sequence, double a, double b, double c) {
+  AppState s;
+  s.scene = SceneKind::Gimbal;
+  s.sequence = sequence;
+  s.alphaDeg = a;
+  s.betaDeg = b;
+  s.gammaDeg = c;
+  return s;
+}
+
+Eigen::Matrix3d turn(char axis, double degrees) {
+  const int i = axis == 'X' ? 0 : axis == 'Y' ? 1 : 2;
+  return Eigen::AngleAxisd(deg2rad(degrees), Eigen::Vector3d::Unit(i)).toRotationMatrix();
+}
+
+// The independent peer: the sequence's matrix as a product of Eigen's own axis turns,
+// intrinsic R_i(α)·R_j(β)·R_k(γ); extrinsic "xyz" = R_z(γ)·R_y(β)·R_x(α) (LESSONS.md).
+Eigen::Matrix3d peer(const std::string& seq, double a, double b, double c) {
+  const bool intrinsic = std::isupper(static_cast<unsigned char>(seq[0]));
+  auto up = [](char ch) { return static_cast<char>(std::toupper(static_cast<unsigned char>(ch))); };
+  if (intrinsic) return turn(seq[0], a) * turn(seq[1], b) * turn(seq[2], c);
+  return turn(up(seq[2]), c) * turn(up(seq[1]), b) * turn(up(seq[0]), a);
+}
+
+const std::vector<std::string> kSequences{"ZYX", "XYZ", "YZX", "ZXZ", "XYX", "xyz", "zyz", "yxz"};
+
+TEST(GimbalScene, AircraftAttitudeIsTheSequencesMatrix) {
+  for (const std::string& seq : kSequences) {
+    for (const auto& [a, b, c] : {std::tuple{30.0, 20.0, 10.0}, std::tuple{-75.0, 61.0, 140.0},
+                                  std::tuple{40.0, 90.0, 15.0}}) {
+      const Scene s = buildScene(gimbal(seq, a, b, c));
+      const auto aircraft = instancesOf(s, models().gimbalAircraft.get());
+      ASSERT_EQ(aircraft.size(), 1u) << seq;
+      const Eigen::Matrix3f R = aircraft[0]->model.topLeftCorner<3, 3>();
+      const auto parsed = EulerSequence::parse(seq);
+      ASSERT_TRUE(parsed);
+      const Eigen::Matrix3d core =
+          eulerToMatrix(*parsed, Eigen::Vector3d(deg2rad(a), deg2rad(b), deg2rad(c)));
+      EXPECT_TRUE(R.isApprox(core.cast<float>(), 1e-6f)) << seq << " " << a << " " << b << " " << c;
+      EXPECT_TRUE(R.isApprox(peer(seq, a, b, c).cast<float>(), 1e-5f)) << seq;
+      EXPECT_TRUE(
+          Eigen::Vector3f(aircraft[0]->model.topRightCorner<3, 1>()).isApprox(kGimbalCenter));
+    }
+  }
+}
+
+TEST(GimbalScene, AxlesAreTheGimbalAxesAndTheInnerOneIsABodyAxis) {
+  for (const std::string& seq : kSequences) {
+    const Scene s = buildScene(gimbal(seq, 30, 50, -20));
+    const auto axles = batches(s, kTagAxle);
+    ASSERT_EQ(axles.size(), 3u);
+    const auto parsed = EulerSequence::parse(seq);
+    const EulerSequence nested = parsed->toIntrinsic();
+    const Eigen::Matrix3d R = peer(seq, 30, 50, -20);
+    std::array<Eigen::Vector3f, 3> dirs;
+    for (int n = 0; n < 3; ++n) {
+      const auto& v = axles[static_cast<std::size_t>(n)]->vertices;
+      dirs[static_cast<std::size_t>(n)] = (v[1].position - v[0].position).normalized();
+      EXPECT_TRUE(((v[0].position + v[1].position) / 2).isApprox(kGimbalCenter));
+    }
+    // a1 is the fixed first axis; a3 turns with the body: it is R's column k.
+    EXPECT_TRUE(dirs[0].isApprox(Eigen::Vector3f::Unit(nested.axes[0]), 1e-5f)) << seq;
+    EXPECT_TRUE(dirs[2].isApprox(R.col(nested.axes[2]).cast<float>(), 1e-5f)) << seq;
+    // a2 is perpendicular to both neighbours (it turns with the outer ring only).
+    EXPECT_NEAR(dirs[1].dot(dirs[0]), 0.0f, 1e-5f) << seq;
+    EXPECT_NEAR(dirs[1].dot(dirs[2]), 0.0f, 1e-5f) << seq;
+  }
+}
+
+bool hasHighlight(const Scene& s) {
+  auto same = [](const Eigen::Vector3f& c) { return (c - kLockHighlight).norm() < 1e-6f; };
+  for (const MeshInstance& m : s.meshes)
+    for (const Vertex& v : m.mesh->vertices)
+      if (same(v.color)) return true;
+  for (const LineBatch& b : s.lines)
+    for (const LineVertex& v : b.vertices)
+      if (same(v.color.head<3>())) return true;
+  return false;
+}
+
+TEST(GimbalScene, HighlightAppearsExactlyAtLock) {
+  struct Case {
+    const char* seq;
+    double a, b, c;
+    bool locked;
+  };
+  for (const Case& k :
+       {Case{"ZYX", 40, 90, 15, true}, Case{"ZYX", 40, -90, 15, true},
+        Case{"ZYX", 40, 89, 15, false}, Case{"ZYX", 30, 20, 10, false},
+        Case{"ZXZ", 30, 0, 20, true}, Case{"ZXZ", 30, 180, 20, true}, Case{"ZXZ", 30, 1, 20, false},
+        Case{"xyz", 10, 90, 70, true}, Case{"YXY", 0, 45, 0, false}}) {
+    const Scene s = buildScene(gimbal(k.seq, k.a, k.b, k.c));
+    EXPECT_EQ(hasHighlight(s), k.locked) << k.seq << " " << k.a << " " << k.b << " " << k.c;
+    // The highlighted axles are a1 and a3, and they are parallel.
+    const auto axles = batches(s, kTagAxle);
+    ASSERT_EQ(axles.size(), 3u);
+    for (std::size_t n = 0; n < 3; ++n) {
+      const bool lit = (axles[n]->vertices[0].color.head<3>() - kLockHighlight).norm() < 1e-6f;
+      EXPECT_EQ(lit, k.locked && n != 1) << k.seq << " axle " << n + 1;
+    }
+    if (k.locked) {
+      const Eigen::Vector3f a1 = axles[0]->vertices[1].position - axles[0]->vertices[0].position;
+      const Eigen::Vector3f a3 = axles[2]->vertices[1].position - axles[2]->vertices[0].position;
+      EXPECT_LT(a1.normalized().cross(a3.normalized()).norm(), 1e-5f);
+    }
+  }
+  AppState gunner;
+  gunner.scene = SceneKind::Gunner;
+  EXPECT_FALSE(hasHighlight(buildScene(gunner)));
+}
+
+TEST(GimbalScene, LockLabelNamesTheDeterminedCombination) {
+  // LESSONS.md §1: α = 40°, γ = 15° give α−γ = 25° at β = +90° and α+γ = 55° at −90°.
+  const Scene plus = buildScene(gimbal("ZYX", 40, 90, 15));
+  const Label* l = labelContaining(plus, "is determined");
+  ASSERT_NE(l, nullptr);
+  EXPECT_NE(l->text.find("only α−γ is determined = 25.0°"), std::string::npos) << l->text;
+
+  const Scene minus = buildScene(gimbal("ZYX", 40, -90, 15));
+  l = labelContaining(minus, "is determined");
+  ASSERT_NE(l, nullptr);
+  EXPECT_NE(l->text.find("only α+γ is determined = 55.0°"), std::string::npos) << l->text;
+
+  EXPECT_EQ(labelContaining(buildScene(gimbal("ZYX", 40, 80, 15)), "is determined"), nullptr);
+}
+
+TEST(GimbalScene, OuterAndMiddleRingsFoldIntoOnePlaneAtLock) {
+  // Ring planes hold their axle and the next one's; at lock a3 ∥ a1, so the outer and
+  // middle rings share the plane of a1 and a2. Their tori's normals are model z.
+  auto ringNormals = [](const Scene& s) {
+    std::vector<Eigen::Vector3f> normals;
+    for (std::size_t ring = 0; ring < 3; ++ring)
+      for (const auto& mesh : models().gimbalRings[ring])
+        for (const MeshInstance* m : instancesOf(s, mesh.get()))
+          normals.push_back(m->model.block<3, 1>(0, 2));
+    return normals;
+  };
+  const auto locked = ringNormals(buildScene(gimbal("ZYX", 40, 90, 15)));
+  ASSERT_EQ(locked.size(), 3u);
+  EXPECT_LT(locked[0].cross(locked[1]).norm(), 1e-5f);
+  const auto general = ringNormals(buildScene(gimbal("ZYX", 40, 30, 15)));
+  ASSERT_EQ(general.size(), 3u);
+  EXPECT_GT(general[0].cross(general[1]).norm(), 0.4f);
+}
+
+TEST(GimbalScene, RingsAreColouredByTheirAxis) {
+  const Scene s = buildScene(gimbal("ZXZ", 30, 40, 20));
+  const Models& m = models();
+  // Outer about Z (blue), middle about X (red), inner about Z again.
+  EXPECT_EQ(instancesOf(s, m.gimbalRings[0][2].get()).size(), 1u);
+  EXPECT_EQ(instancesOf(s, m.gimbalRings[1][0].get()).size(), 1u);
+  EXPECT_EQ(instancesOf(s, m.gimbalRings[2][2].get()).size(), 1u);
+}
+
+TEST(GimbalScene, UnknownSequenceGivesOnlyALabel) {
+  const Scene s = buildScene(gimbal("ZZX", 0, 0, 0));
+  EXPECT_TRUE(s.meshes.empty());
+  EXPECT_NE(labelContaining(s, "unknown Euler sequence"), nullptr);
+}
+
+}  // namespace
+}  // namespace gimbal::scene

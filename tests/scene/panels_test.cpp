@@ -1,0 +1,92 @@
+// The panels run on a bare ImGui context (no GL): the draw lists they produce are checked
+// for the colours that carry meaning.
+#include "ui/panels.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+namespace gimbal::ui {
+namespace {
+
+class Panels : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    context_ = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 720);
+    io.DeltaTime = 1.0f / 60;
+    io.IniFilename = nullptr;
+    unsigned char* pixels;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  }
+  void TearDown() override { ImGui::DestroyContext(context_); }
+
+  // Runs the panels and returns whether any vertex of the frame has `color`. An
+  // auto-sized window is measured, not drawn, on its first frame: the second is checked.
+  bool drawsColor(const AppState& state, const ImVec4& color) {
+    for (int frame = 0; frame < 2; ++frame) {
+      ImGui::NewFrame();
+      drawPanels(state);
+      ImGui::Render();
+    }
+    const ImU32 wanted = ImGui::ColorConvertFloat4ToU32(color);
+    const ImDrawData* data = ImGui::GetDrawData();
+    EXPECT_GT(data->TotalVtxCount, 0);
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+      for (const ImDrawVert& v : data->CmdLists[l]->VtxBuffer) {
+        if (v.col == wanted) return true;
+      }
+    }
+    return false;
+  }
+
+  ImGuiContext* context_ = nullptr;
+};
+
+const ImVec4 kGreen{0.35f, 0.90f, 0.40f, 1.0f};
+const ImVec4 kRed{1.00f, 0.30f, 0.25f, 1.0f};
+const ImVec4 kMagenta{1.00f, 0.10f, 0.90f, 1.0f};
+
+AppState gunner(double elevation) {
+  AppState s;
+  s.scene = SceneKind::Gunner;
+  s.elevationDeg = elevation;
+  return s;
+}
+
+AppState gimbal(double beta, bool passive = false) {
+  AppState s;
+  s.scene = SceneKind::Gimbal;
+  s.sequence = "ZYX";
+  s.alphaDeg = 40;
+  s.betaDeg = beta;
+  s.gammaDeg = 15;
+  s.passiveMatrix = passive;
+  return s;
+}
+
+TEST_F(Panels, EffectiveDofTurnsFromGreenToRedAtTheZenith) {
+  EXPECT_TRUE(drawsColor(gunner(25), kGreen));
+  EXPECT_FALSE(drawsColor(gunner(25), kRed));
+  EXPECT_TRUE(drawsColor(gunner(90), kRed));
+  EXPECT_FALSE(drawsColor(gunner(90), kGreen));
+}
+
+TEST_F(Panels, LockHighlightAppearsInTheGimbalPanelOnlyAtLock) {
+  for (bool passive : {false, true}) {
+    EXPECT_TRUE(drawsColor(gimbal(90, passive), kMagenta)) << passive;
+    EXPECT_TRUE(drawsColor(gimbal(-90, passive), kMagenta)) << passive;
+    EXPECT_FALSE(drawsColor(gimbal(89, passive), kMagenta)) << passive;
+    EXPECT_FALSE(drawsColor(gimbal(20, passive), kMagenta)) << passive;
+  }
+}
+
+TEST_F(Panels, UnknownSequenceIsReportedNotDrawn) {
+  AppState s = gimbal(20);
+  s.sequence = "QQQ";
+  EXPECT_TRUE(drawsColor(s, kRed));
+}
+
+}  // namespace
+}  // namespace gimbal::ui
