@@ -1,11 +1,14 @@
-# embed_files(<base path> <c++ namespace> <files...>): generates <base>.hpp/.cpp holding the
-# files' text (app/embed_files.cmake), so the executable runs from any directory.
+# embed_files(<base path> <c++ namespace> [TABLE] <files...>): generates <base>.hpp/.cpp
+# holding the files' text (app/embed_files.cmake), so the executable runs from any
+# directory. TABLE adds a {name, text} table of all the files.
 function(embed_files base namespace)
+  cmake_parse_arguments(EMBED "TABLE" "" "" ${ARGN})
   add_custom_command(
     OUTPUT ${base}.hpp ${base}.cpp
-    COMMAND ${CMAKE_COMMAND} -DOUT=${base} -DNAMESPACE=${namespace} "-DFILES=${ARGN}"
+    COMMAND ${CMAKE_COMMAND} -DOUT=${base} -DNAMESPACE=${namespace} -DTABLE=${EMBED_TABLE}
+            "-DFILES=${EMBED_UNPARSED_ARGUMENTS}"
             -P ${PROJECT_SOURCE_DIR}/app/embed_files.cmake
-    DEPENDS ${ARGN} ${PROJECT_SOURCE_DIR}/app/embed_files.cmake
+    DEPENDS ${EMBED_UNPARSED_ARGUMENTS} ${PROJECT_SOURCE_DIR}/app/embed_files.cmake
     COMMENT "Embedding ${namespace}"
     VERBATIM)
 endfunction()
@@ -13,7 +16,7 @@ endfunction()
 # The UI state, its JSON file format and the presets, shared by the commands and the window.
 file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.json)
 set(PRESETS_BASE ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_data)
-embed_files(${PRESETS_BASE} gimbal::presets ${PRESET_FILES})
+embed_files(${PRESETS_BASE} gimbal::presets TABLE ${PRESET_FILES})
 add_library(gimbal_state STATIC state_json.cpp atomic_file.cpp presets.cpp ${PRESETS_BASE}.cpp)
 target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                             PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -30,13 +30,7 @@ set(SHADER_FILES
   ${SHADER_DIR}/mesh.vert ${SHADER_DIR}/mesh.frag
   ${SHADER_DIR}/line.vert ${SHADER_DIR}/line.geom ${SHADER_DIR}/line.frag)
 set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_command(
-  OUTPUT ${SHADER_OUT}/shaders.hpp ${SHADER_OUT}/shaders.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${SHADER_OUT} "-DSHADERS=${SHADER_FILES}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-  COMMENT "Embedding GLSL shaders"
-  VERBATIM)
+embed_files(${SHADER_OUT}/shaders gimbal::render::shaders ${SHADER_FILES})
 
 add_library(gimbal_render STATIC
   ${PROJECT_SOURCE_DIR}/app/platform/gl_context.cpp

@@ -12,7 +12,7 @@ namespace gimbal::scene {
 struct Vertex {
   Eigen::Vector3f position;
   Eigen::Vector3f normal;
-  Eigen::Vector3f color;  // linear RGB in [0, 1]
+  Eigen::Vector3f color;  // display RGB in [0, 1], written as given (no sRGB step)
 };
 
 // An indexed triangle mesh in its own model space. Built once and shared: the renderer
