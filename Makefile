@@ -59,6 +59,7 @@ screenshots: deps build
 
 bench: deps build
 	./$(BUILD_DIR)/tests/bench/gimbal-bench
+	./$(BUILD_DIR)/tests/bench/gimbal-snapshot-bench
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')

@@ -1,12 +1,35 @@
 // gimbal-lab: one executable, with subcommands.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "cli/convert.hpp"
 #include "cli/snapshot.hpp"
 #include "cli/errors.hpp"
 
+namespace {
+
+// llvmpipe's first frame touches ~30 MB of fresh multisample buffers; with 4 KiB pages
+// that is ~15,000 page faults, a third of a snapshot's time (0.36 s → 0.22 s measured, see
+// README). glibc only reads its malloc tunables at start-up, so the process restarts
+// itself once with transparent huge pages for malloc. If the exec fails, it just goes on.
+void restartWithHugePages(char** argv) {
+  constexpr const char* kTunable = "glibc.malloc.hugetlb=1";
+  const char* current = std::getenv("GLIBC_TUNABLES");
+  if (current && std::string(current).find("glibc.malloc.hugetlb") != std::string::npos) return;
+  const std::string tunables = current && *current ? std::string(current) + ":" + kTunable
+                                                   : std::string(kTunable);
+  setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
+  execv("/proc/self/exe", argv);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  restartWithHugePages(argv);
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
   app.require_subcommand(1);

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -108,6 +109,11 @@ AppState resolveState(const Options& opt) {
   return s;
 }
 
+void writeImage(const render::Image& image, const std::string& path) {
+  std::string error;
+  if (!render::writePng(image, path, error)) throw UsageError(error);
+}
+
 class Snapshotter {
  public:
   explicit Snapshotter(platform::Backend backend) {
@@ -116,16 +122,16 @@ class Snapshotter {
     if (!renderer_) throw RuntimeFailure(error);
   }
 
-  void write(const AppState& state, int width, int height, const std::string& path) {
+  render::Image render(const AppState& state, int width, int height) {
     const scene::Scene scene = scene::buildScene(state);
     const std::function<void()> panels = [&state] {
       ui::drawPanels(state, render::Overlay::bigFont());
     };
     std::string error;
-    const render::Image image =
+    render::Image image =
         renderer_->render(scene, width, height, state.showPanels ? &panels : nullptr, error);
     if (image.width == 0) throw RuntimeFailure(error);
-    if (!render::writePng(image, path, error)) throw UsageError(error);
+    return image;
   }
 
   const char* backendName() const { return renderer_->backendName(); }
@@ -172,19 +178,27 @@ void runSnapshot(const Options& opt) {
 
   Snapshotter snapshotter(backend);
   if (!sweep) {
-    snapshotter.write(state, opt.width, opt.height, opt.output);
+    writeImage(snapshotter.render(state, opt.width, opt.height), opt.output);
     std::cout << "wrote " << opt.output << " (" << opt.width << "x" << opt.height << ", "
               << snapshotter.backendName() << ")\n";
     return;
   }
+  // Each frame's PNG is encoded on a second thread while the next frame renders: encoding
+  // is a quarter of a frame's time and needs no GL.
+  std::future<void> writing;
   for (std::size_t i = 0; i < sweep->values.size(); ++i) {
     AppState frame = state;
     *sweptField(frame, sweep->parameter) = sweep->values[i];
+    render::Image image = snapshotter.render(frame, opt.width, opt.height);
     char name[32];
     std::snprintf(name, sizeof name, "frame-%04zu.png", i);
-    snapshotter.write(frame, opt.width, opt.height,
-                      (std::filesystem::path(opt.output) / name).string());
+    const std::string path = (std::filesystem::path(opt.output) / name).string();
+    if (writing.valid()) writing.get();  // rethrows the previous frame's write error
+    writing = std::async(std::launch::async, [image = std::move(image), path] {
+      writeImage(image, path);
+    });
   }
+  writing.get();
   std::cout << "wrote " << sweep->values.size() << " frames to " << opt.output << "/ ("
             << sweep->parameter << " " << formatNumber(sweep->values.front()) << " .. "
             << formatNumber(sweep->values.back()) << ", " << snapshotter.backendName()

@@ -1,3 +1,9 @@
-# Google Benchmark, not a test: `make bench` runs it (its figures are in the README).
+# Google Benchmark binaries, not tests: `make bench` runs them (their figures are in the
+# README).
 add_executable(gimbal-bench core_bench.cpp)
 target_link_libraries(gimbal-bench PRIVATE gimbal_core benchmark::benchmark)
+
+add_executable(gimbal-snapshot-bench snapshot_bench.cpp)
+target_link_libraries(gimbal-snapshot-bench PRIVATE gimbal_test_support benchmark::benchmark)
+target_compile_definitions(gimbal-snapshot-bench PRIVATE GIMBAL_LAB_EXE="$<TARGET_FILE:gimbal-lab>")
+add_dependencies(gimbal-snapshot-bench gimbal-lab)
