@@ -9,6 +9,7 @@
 #include "cli/convert.hpp"
 #include "cli/snapshot.hpp"
 #include "cli/errors.hpp"
+#include "window/window_command.hpp"
 
 namespace {
 
@@ -32,14 +33,22 @@ int main(int argc, char** argv) {
   restartWithHugePages(argv);
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // none: the window
   app.footer(
       "Run 'gimbal-lab COMMAND --help' for a command's options.\n"
       "Conventions: active R (v_world = R v_body) unless --passive; quaternions scalar last\n"
       "(ε1 ε2 ε3 ε4, Hamilton products); Euler strings as in scipy (ZYX intrinsic, xyz\n"
-      "extrinsic); angles in degrees unless --radians.");
+      "extrinsic); angles in degrees unless --radians.\n\n"
+      "Examples:\n"
+      "  gimbal-lab convert --from matrix --to quaternion 1 0 0  0 0.5 -0.87  0 0.87 0.5\n"
+      "      the seeds' worked example: ε = (0.50, 0, 0, 0.87)\n"
+      "  gimbal-lab convert --from euler:ZYX --to all 40 90 15\n"
+      "      gimbal lock at β = 90°: only α−γ = 25° is determined\n"
+      "  gimbal-lab snapshot --preset gunner-90 -o zenith.png\n"
+      "      the gunner's mount at the zenith, with one effective DOF");
   gimbal::cli::addConvertCommand(app);
   gimbal::cli::addSnapshotCommand(app);
+  gimbal::cli::addWindowCommand(app);
 
   try {
     app.parse(argc, argv);
