@@ -9,7 +9,6 @@
 #include "cli/convert.hpp"
 #include "cli/snapshot.hpp"
 #include "cli/errors.hpp"
-#include "window/window_command.hpp"
 
 namespace {
 
@@ -33,7 +32,7 @@ int main(int argc, char** argv) {
   restartWithHugePages(argv);
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
-  app.require_subcommand(0, 1);  // none: the window
+  app.require_subcommand(1);
   app.footer(
       "Run 'gimbal-lab COMMAND --help' for a command's options.\n"
       "Conventions: active R (v_world = R v_body) unless --passive; quaternions scalar last\n"
@@ -48,7 +47,6 @@ int main(int argc, char** argv) {
       "      the gunner's mount at the zenith, with one effective DOF");
   gimbal::cli::addConvertCommand(app);
   gimbal::cli::addSnapshotCommand(app);
-  gimbal::cli::addWindowCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -8,7 +8,39 @@ namespace gimbal::render {
 
 Framebuffer::~Framebuffer() { release(); }
 
+namespace {
+
+// A framebuffer with kSamples-sample RGBA8 colour and 24-bit depth renderbuffers; returns
+// its completeness status.
+GLenum createMultisampled(int width, int height, int samples, unsigned& fbo, unsigned& color,
+                          unsigned& depth) {
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  return glCheckFramebufferStatus(GL_FRAMEBUFFER);
+}
+
+// Copies every sample of colour and depth between two framebuffers of equal size and
+// sample count: with nothing to scale or resolve, Mesa does it as a plain memory copy.
+void copySamples(unsigned from, unsigned to, int width, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glDisable(GL_SCISSOR_TEST);  // the one fragment test a blit obeys
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+}
+
+}  // namespace
+
 void Framebuffer::release() {
+  releaseSaved();
   glDeleteFramebuffers(1, &msaaFbo_);
   glDeleteFramebuffers(1, &resolveFbo_);
   glDeleteRenderbuffers(1, &msaaColor_);
@@ -28,17 +60,8 @@ bool Framebuffer::resize(int width, int height, std::string& error) {
             " is outside 1.." + std::to_string(maxSize);
     return false;
   }
-  glGenRenderbuffers(1, &msaaColor_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaaColor_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA8, width, height);
-  glGenRenderbuffers(1, &msaaDepth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, width, height);
-  glGenFramebuffers(1, &msaaFbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth_);
-  const GLenum msaaStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  const GLenum msaaStatus =
+      createMultisampled(width, height, kSamples, msaaFbo_, msaaColor_, msaaDepth_);
 
   glGenRenderbuffers(1, &resolveColor_);
   glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
@@ -90,6 +113,31 @@ Image Framebuffer::read() const {
     std::memcpy(bottom, row.data(), rowBytes);
   }
   return image;
+}
+
+void Framebuffer::releaseSaved() {
+  glDeleteFramebuffers(1, &savedFbo_);
+  glDeleteRenderbuffers(1, &savedColor_);
+  glDeleteRenderbuffers(1, &savedDepth_);
+  savedFbo_ = savedColor_ = savedDepth_ = 0;
+  savedTag_.clear();
+}
+
+void Framebuffer::saveSamples(std::vector<std::uint32_t> tag) {
+  if (static_cast<long>(width_) * height_ > kMaxSavedPixels) return;
+  if (savedFbo_ == 0 && createMultisampled(width_, height_, kSamples, savedFbo_, savedColor_,
+                                           savedDepth_) != GL_FRAMEBUFFER_COMPLETE) {
+    releaseSaved();  // the formats made msaaFbo_ complete, so only lack of memory gets here
+  } else {
+    copySamples(msaaFbo_, savedFbo_, width_, height_);
+    savedTag_ = std::move(tag);
+  }
+  bind();
+}
+
+void Framebuffer::restoreSamples() const {
+  copySamples(savedFbo_, msaaFbo_, width_, height_);
+  bind();
 }
 
 void Framebuffer::blitToScreen(int screenWidth, int screenHeight) const {

@@ -3,6 +3,9 @@
 // current GL context for its whole life.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "render/image.hpp"
 
 namespace gimbal::render {
@@ -27,16 +30,31 @@ class Framebuffer {
   // Resolves and copies the pixels to the default framebuffer (the window).
   void blitToScreen(int screenWidth, int screenHeight) const;
 
+  // Keeps a copy of the multisampled colour and depth samples, tagged with `tag` (the
+  // inputs that determined them), so a later frame that would draw the same samples can copy
+  // them back instead. The copy costs as much memory again (32 bytes a pixel), so above
+  // kMaxSavedPixels nothing is kept; resize() drops it.
+  static constexpr long kMaxSavedPixels = 3840L * 2160L;  // 4K UHD: 265 MB kept
+  void saveSamples(std::vector<std::uint32_t> tag);
+  // The tag of the saved samples; empty when nothing is saved.
+  const std::vector<std::uint32_t>& savedTag() const { return savedTag_; }
+  // Copies the saved samples back into the multisampled target and binds it. Needs a saved
+  // copy (savedTag() not empty).
+  void restoreSamples() const;
+
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
   void resolve() const;
   void release();
+  void releaseSaved();
 
   int width_ = 0, height_ = 0;
   unsigned msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
+  unsigned savedFbo_ = 0, savedColor_ = 0, savedDepth_ = 0;  // saveSamples(), made on first use
+  std::vector<std::uint32_t> savedTag_;                      // empty: nothing saved
 };
 
 }  // namespace gimbal::render

@@ -18,9 +18,16 @@ void appendBytes(png_structp png, png_bytep data, png_size_t length) {
 
 void flushNothing(png_structp) {}
 
+bool isOpaque(const Image& image) {
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) {
+    if (image.rgba[i] != 255) return false;
+  }
+  return true;
+}
+
 // Kept free of C++ objects with destructors: libpng reports errors with longjmp, which
 // would skip them. Returns null, or libpng's message.
-const char* encodeRows(const Image& image, png_bytepp rows, std::string& bytes) {
+const char* encodeRows(const Image& image, bool opaque, png_bytepp rows, std::string& bytes) {
   static thread_local char message[256];
   png_structp png = png_create_write_struct(
       PNG_LIBPNG_VER_STRING, message,
@@ -39,15 +46,19 @@ const char* encodeRows(const Image& image, png_bytepp rows, std::string& bytes) 
     return message;
   }
   png_set_write_fn(png, &bytes, appendBytes, flushNothing);
-  // Measured at 1280x720 (tests/render/render_bench.cpp): zlib level 1 with the SUB filter
-  // is several times faster than stb's default, and the files stay small because sky,
-  // ground and panels are smooth or flat.
+  // Measured at 1280x720 (tests/render/render_bench.cpp): zlib level 1 is several times
+  // faster than stb's default, and the files stay small because sky, ground and panels are
+  // smooth or flat. On the presets' frames, RGB without a row filter encodes ~20% faster
+  // and ~12% smaller than RGBA with the SUB filter: a quarter less data, and flat runs are
+  // repeats at a distance of one pixel, which deflate finds at once.
   png_set_compression_level(png, Z_BEST_SPEED);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               static_cast<png_uint_32>(image.height), 8,
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);  // drops each pixel's 4th byte
   png_write_image(png, rows);
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
@@ -68,7 +79,7 @@ bool encodePng(const Image& image, std::string& bytes, std::string& error) {
   }
   bytes.clear();
   bytes.reserve(image.rgba.size() / 4);
-  if (const char* message = encodeRows(image, rows.data(), bytes)) {
+  if (const char* message = encodeRows(image, isOpaque(image), rows.data(), bytes)) {
     error = std::string("PNG encoding failed: ") + message;
     return false;
   }

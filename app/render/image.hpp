@@ -17,8 +17,10 @@ struct Image {
   }
 };
 
-// Encodes `image` as PNG bytes with fast settings (zlib level 1, the SUB filter): encoding
-// dominates a snapshot's time. Returns false with `error` for an empty or inconsistent image.
+// Encodes `image` as PNG bytes with fast settings (zlib level 1, no row filter): encoding
+// dominates a snapshot's time. An image whose alpha is 255 everywhere (every render) is
+// written as RGB, which decodes to the same RGBA. Returns false with `error` for an empty or
+// inconsistent image.
 bool encodePng(const Image& image, std::string& bytes, std::string& error);
 
 // Writes `image` as a PNG at `path` through writeFileAtomically (app/atomic_file.hpp): a

@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
+#include <cstring>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -95,6 +97,7 @@ const Renderer::GpuMesh& Renderer::upload(const std::shared_ptr<const scene::Mes
   glBindVertexArray(0);
   gpu.owner = mesh;
   gpu.indexCount = static_cast<int>(mesh->indices.size());
+  gpu.upload = ++uploads_;
   return gpu;
 }
 
@@ -111,84 +114,153 @@ void Renderer::releaseExpiredMeshes() {
   }
 }
 
-void Renderer::draw(const scene::Scene& scene, const Framebuffer& target) {
+std::vector<std::uint32_t> Renderer::stageTags(const scene::Scene& scene,
+                                               const Background& background,
+                                               const Eigen::Vector3f& light,
+                                               std::vector<std::size_t>& stageEnd) {
+  std::vector<std::uint32_t> tags;
+  const auto append = [&tags](const float* values, int count) {
+    const std::size_t at = tags.size();
+    tags.resize(at + static_cast<std::size_t>(count));
+    std::memcpy(&tags[at], values, static_cast<std::size_t>(count) * sizeof(float));
+  };
+  append(background.rayFromNdc.data(), 16);
+  append(background.viewProj.data(), 16);
+  for (const Eigen::Vector3f* vector : {&background.eye, &background.skyZenith,
+                                        &background.skyHorizon, &background.ground, &light}) {
+    append(vector->data(), 3);
+  }
+  tags.push_back(background.drawGround ? 1 : 0);
+  stageEnd.assign(1, tags.size());
+  for (const scene::MeshInstance& instance : scene.meshes) {
+    const bool drawn = instance.mesh && !instance.mesh->indices.empty();
+    const std::uint64_t uploadNumber = drawn ? upload(instance.mesh).upload : 0;
+    tags.push_back(static_cast<std::uint32_t>(uploadNumber));
+    tags.push_back(static_cast<std::uint32_t>(uploadNumber >> 32));
+    append(instance.model.data(), 16);
+    append(&instance.material.specular, 1);
+    append(&instance.material.shininess, 1);
+    append(&instance.material.emissive, 1);
+    stageEnd.push_back(tags.size());
+  }
+  return tags;
+}
+
+void Renderer::draw(const scene::Scene& scene, Framebuffer& target) {
   releaseExpiredMeshes();
   target.bind();
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
 
   const float aspect = static_cast<float>(target.width()) / static_cast<float>(target.height());
   const Eigen::Matrix4f view = viewMatrix(scene.camera);
   const Eigen::Matrix4f projection = projectionMatrix(scene.camera, aspect);
   const Eigen::Matrix4f viewProj = projection * view;
 
-  drawBackground(scene, view, projection);
-  drawMeshes(scene, viewProj);
+  // Rays from the rotation part only: without the eye translation the inverse stays well
+  // conditioned, and it maps NDC straight to world directions.
+  Eigen::Matrix4f rotation = view;
+  rotation.block<3, 1>(0, 3).setZero();
+  const scene::Environment& environment = scene.environment;
+  const Background background{(projection * rotation).inverse(),
+                              viewProj,
+                              scene.camera.eye,
+                              environment.skyZenith,
+                              environment.skyHorizon,
+                              environment.ground,
+                              environment.drawGround};
+
+  const Eigen::Vector3f light = environment.lightDirection.normalized();
+  std::vector<std::size_t> stageEnd;
+  std::vector<std::uint32_t> frame = stageTags(scene, background, light, stageEnd);
+  const auto samePrefix = [&frame](const std::vector<std::uint32_t>& other, std::size_t end) {
+    return other.size() >= end && std::equal(frame.begin(), frame.begin() + end, other.begin());
+  };
+  const int stages = static_cast<int>(stageEnd.size());
+  int restored = -1;  // the last stage copied back from the target's saved samples
+  for (int s = 0; s < stages; ++s) {
+    if (stageEnd[s] == target.savedTag().size() && samePrefix(target.savedTag(), stageEnd[s])) {
+      restored = s;
+    }
+  }
+  // The stages this frame shares with the one before are likely to come again; keeping them
+  // only then spares one-off frames the copy.
+  int shared = -1;
+  while (shared + 1 < stages && samePrefix(previousFrame_, stageEnd[shared + 1])) ++shared;
+  const int save = shared > restored ? shared : -1;
+  const auto saveAfter = [&](int stage) {
+    if (stage == save) {
+      target.saveSamples(
+          std::vector<std::uint32_t>(frame.begin(), frame.begin() + stageEnd[stage]));
+    }
+  };
+
+  if (restored >= 0) {
+    target.restoreSamples();
+  } else {
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawBackground(background);
+    saveAfter(0);
+  }
+  beginMeshes(viewProj, light, scene.camera.eye);
+  for (int s = std::max(1, restored + 1); s < stages; ++s) {
+    drawMesh(scene.meshes[static_cast<std::size_t>(s - 1)]);
+    saveAfter(s);
+  }
+  glFrontFace(GL_CCW);
+  previousFrame_ = std::move(frame);
+
   drawLines(scene, viewProj, target);
   glBindVertexArray(0);
   glUseProgram(0);
 }
 
-void Renderer::drawBackground(const scene::Scene& scene, const Eigen::Matrix4f& view,
-                              const Eigen::Matrix4f& projection) {
-  // Rays from the rotation part only: without the eye translation the inverse stays well
-  // conditioned, and it maps NDC straight to world directions.
-  Eigen::Matrix4f rotation = view;
-  rotation.block<3, 1>(0, 3).setZero();
-  const Eigen::Matrix4f rayFromNdc = (projection * rotation).inverse();
-  const scene::Environment& environment = scene.environment;
-
+void Renderer::drawBackground(const Background& background) {
   glUseProgram(background_.id());
-  setMatrix(background_.uniform("rayFromNdc"), rayFromNdc);
-  setMatrix(background_.uniform("viewProj"), projection * view);
-  setVector(background_.uniform("eye"), scene.camera.eye);
-  setVector(background_.uniform("skyZenith"), environment.skyZenith);
-  setVector(background_.uniform("skyHorizon"), environment.skyHorizon);
-  setVector(background_.uniform("groundColor"), environment.ground);
-  glUniform1i(background_.uniform("drawGround"), environment.drawGround ? 1 : 0);
+  setMatrix(background_.uniform("rayFromNdc"), background.rayFromNdc);
+  setMatrix(background_.uniform("viewProj"), background.viewProj);
+  setVector(background_.uniform("eye"), background.eye);
+  setVector(background_.uniform("skyZenith"), background.skyZenith);
+  setVector(background_.uniform("skyHorizon"), background.skyHorizon);
+  setVector(background_.uniform("groundColor"), background.ground);
+  glUniform1i(background_.uniform("drawGround"), background.drawGround ? 1 : 0);
   glUniform1f(background_.uniform("gridSpacing"), kGridSpacing);
   glUniform1f(background_.uniform("fadeDistance"), kGroundFadeDistance);
 
-  glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_ALWAYS);  // it is the first pass and writes the ground's own depth
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
   glBindVertexArray(emptyVao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void Renderer::drawMeshes(const scene::Scene& scene, const Eigen::Matrix4f& viewProj) {
+void Renderer::beginMeshes(const Eigen::Matrix4f& viewProj, const Eigen::Vector3f& light,
+                           const Eigen::Vector3f& eye) {
   glUseProgram(mesh_.id());
   setMatrix(mesh_.uniform("viewProj"), viewProj);
-  setVector(mesh_.uniform("lightDirection"), scene.environment.lightDirection.normalized());
-  setVector(mesh_.uniform("eye"), scene.camera.eye);
+  setVector(mesh_.uniform("lightDirection"), light);
+  setVector(mesh_.uniform("eye"), eye);
   glUniform1f(mesh_.uniform("ambient"), kAmbient);
-  const int model = mesh_.uniform("model");
-  const int normalMatrix = mesh_.uniform("normalMatrix");
-  const int specular = mesh_.uniform("specular");
-  const int shininess = mesh_.uniform("shininess");
-  const int emissive = mesh_.uniform("emissive");
-
   glDepthFunc(GL_LESS);
-  for (const scene::MeshInstance& instance : scene.meshes) {
-    if (!instance.mesh || instance.mesh->indices.empty()) continue;
-    const GpuMesh& gpu = upload(instance.mesh);
-    const Eigen::Matrix3f linear = instance.model.topLeftCorner<3, 3>();
-    const Eigen::Matrix3f normals = linear.inverse().transpose();
-    setMatrix(model, instance.model);
-    glUniformMatrix3fv(normalMatrix, 1, GL_FALSE, normals.data());
-    glUniform1f(specular, instance.material.specular);
-    glUniform1f(shininess, instance.material.shininess);
-    glUniform1f(emissive, instance.material.emissive);
-    // A mirroring model matrix turns counter-clockwise faces clockwise on screen.
-    glFrontFace(linear.determinant() < 0 ? GL_CW : GL_CCW);
-    glBindVertexArray(gpu.vao);
-    glDrawElements(GL_TRIANGLES, gpu.indexCount, GL_UNSIGNED_INT, nullptr);
-  }
-  glFrontFace(GL_CCW);
+}
+
+void Renderer::drawMesh(const scene::MeshInstance& instance) {
+  if (!instance.mesh || instance.mesh->indices.empty()) return;
+  const GpuMesh& gpu = upload(instance.mesh);
+  const Eigen::Matrix3f linear = instance.model.topLeftCorner<3, 3>();
+  const Eigen::Matrix3f normals = linear.inverse().transpose();
+  setMatrix(mesh_.uniform("model"), instance.model);
+  glUniformMatrix3fv(mesh_.uniform("normalMatrix"), 1, GL_FALSE, normals.data());
+  glUniform1f(mesh_.uniform("specular"), instance.material.specular);
+  glUniform1f(mesh_.uniform("shininess"), instance.material.shininess);
+  glUniform1f(mesh_.uniform("emissive"), instance.material.emissive);
+  // A mirroring model matrix turns counter-clockwise faces clockwise on screen.
+  glFrontFace(linear.determinant() < 0 ? GL_CW : GL_CCW);
+  glBindVertexArray(gpu.vao);
+  glDrawElements(GL_TRIANGLES, gpu.indexCount, GL_UNSIGNED_INT, nullptr);
 }
 
 void Renderer::drawLines(const scene::Scene& scene, const Eigen::Matrix4f& viewProj,

@@ -1,4 +1,5 @@
-// Costs of a 1280×720 snapshot: context creation, one frame with panels, PNG encoding.
+// Costs of a 1280×720 snapshot: context creation, one frame with panels (with the sky and
+// ground kept from the frame before, and shaded anew), PNG encoding.
 // Run: build-render/tests/render/render_bench
 #include <benchmark/benchmark.h>
 #include <imgui.h>
@@ -70,6 +71,24 @@ void BM_Frame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Frame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// As BM_Frame, but the camera moves a little every frame, so the sky and ground are shaded
+// each time instead of copied back (Renderer::draw keeps them for an unchanged camera).
+void BM_FrameMovingCamera(benchmark::State& state) {
+  std::string error;
+  auto renderer = HeadlessRenderer::create(gimbal::platform::Backend::OSMesa, error);
+  if (!renderer) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  gimbal::scene::Scene scene = benchScene();
+  for (auto _ : state) {
+    scene.camera.eye.x() += 1e-3f;
+    Image image = renderer->render(scene, kWidth, kHeight, &kPanels, error);
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+}
+BENCHMARK(BM_FrameMovingCamera)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 Image benchImage() {
   std::string error;

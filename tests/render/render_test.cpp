@@ -115,6 +115,53 @@ TEST_F(HeadlessRenderTest, ReusedAcrossSizesMatchesItsFirstFrame) {
   EXPECT_EQ(render(scene).rgba, before.rgba);
 }
 
+// The peer for frames the renderer draws partly from kept samples: a renderer that has
+// drawn nothing before.
+Image freshImage(const scene::Scene& scene) {
+  std::string error;
+  const auto peer = HeadlessRenderer::create(platform::Backend::OSMesa, error);
+  EXPECT_NE(peer, nullptr) << error;
+  return peer ? peer->render(scene, kWidth, kHeight, nullptr, error) : Image{};
+}
+
+TEST_F(HeadlessRenderTest, AKeptBackgroundGivesTheBytesOfAFreshRenderer) {
+  // Two frames in a row with one camera and environment make the renderer keep the sky and
+  // ground; the third copies them back.
+  scene::Scene scene = test::fullScene();
+  render(scene);
+  render(scene);
+  EXPECT_EQ(render(scene).rgba, freshImage(scene).rgba);
+  // Same background, the cube moved: its old depth must not hide the new position.
+  scene.meshes[0].model = translation(kCubeCentre + Eigen::Vector3f(0.8f, 0, -0.6f));
+  const Image moved = render(scene);
+  EXPECT_EQ(moved.rgba, freshImage(scene).rgba);
+  // Another sky colour or camera must be shaded, not copied.
+  scene.environment.skyZenith = {0.5f, 0.1f, 0.3f};
+  const Image recoloured = render(scene);
+  EXPECT_GT(differingPixels(recoloured, moved), 1000);
+  EXPECT_EQ(recoloured.rgba, freshImage(scene).rgba);
+  scene.camera.eye.x() += 0.5f;
+  EXPECT_EQ(render(scene).rgba, freshImage(scene).rgba);
+}
+
+TEST_F(HeadlessRenderTest, KeptLeadingMeshesGiveTheBytesOfAFreshRenderer) {
+  // A still red cube drawn first and a moving green one after it: from the second frame on,
+  // the renderer keeps the background with the red cube and draws only the green one.
+  scene::Scene scene = cubeScene();
+  scene.meshes.push_back({makeCube({0.1f, 0.8f, 0.1f}), translation({-1.5f, 1.0f, 1.0f}), {}});
+  render(scene);
+  for (float x : {-1.0f, -0.5f, 0.0f}) {
+    scene.meshes[1].model = translation({x, 1.0f, 1.0f});  // partly inside the red cube
+    EXPECT_EQ(render(scene).rgba, freshImage(scene).rgba) << "green cube at x = " << x;
+  }
+  // Moving the first cube must not bring back the kept one.
+  const Image before = render(scene);
+  scene.meshes[0].model = translation(kCubeCentre + Eigen::Vector3f(0, -1.0f, 0));
+  const Image moved = render(scene);
+  EXPECT_GT(differingPixels(moved, before), 500);
+  EXPECT_EQ(moved.rgba, freshImage(scene).rgba);
+}
+
 TEST_F(HeadlessRenderTest, UnsupportedSizesAreErrors) {
   std::string error;
   EXPECT_EQ(osmesa->render(cubeScene(), 0, kHeight, nullptr, error).width, 0);
@@ -375,6 +422,20 @@ TEST_F(PngTest, RoundTripsThroughAnIndependentDecoder) {
   EXPECT_EQ(std::vector<std::uint8_t>(decoded, decoded + image.rgba.size()), image.rgba);
   stbi_image_free(decoded);
   EXPECT_EQ(entries(), std::vector<std::string>{"out.png"});
+}
+
+TEST_F(PngTest, OpaqueImagesAreWrittenAsRgbAndDecodeToTheSameRgba) {
+  Image image = pattern();
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  const std::string path = (directory / "opaque.png").string();
+  std::string error;
+  ASSERT_TRUE(writePng(image, path, error)) << error;
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* decoded = stbi_load(path.c_str(), &width, &height, &channels, 4);
+  ASSERT_NE(decoded, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(channels, 3);
+  EXPECT_EQ(std::vector<std::uint8_t>(decoded, decoded + image.rgba.size()), image.rgba);
+  stbi_image_free(decoded);
 }
 
 TEST_F(PngTest, UnwritablePathsFailClearlyAndLeaveNoFile) {
