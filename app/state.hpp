@@ -27,7 +27,7 @@ struct AppState {
   double gammaDeg = 10.0;
   bool passiveMatrix = false;  // show C = Rᵀ instead of R
 
-  scene::Camera camera;   // placed by the scene builder when `autoCamera` is set
+  scene::Camera camera;  // placed by the scene builder when `autoCamera` is set
   bool autoCamera = true;
 
   bool showPanels = true;  // ImGui panels drawn into the framebuffer

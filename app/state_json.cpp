@@ -90,7 +90,8 @@ void readCamera(const json& c, AppState& s) {
   if (c.contains("eye")) readVector(c["eye"], "camera.eye", s.camera.eye);
   if (c.contains("target")) readVector(c["target"], "camera.target", s.camera.target);
   if (c.contains("up")) readVector(c["up"], "camera.up", s.camera.up);
-  if (c.contains("fov")) s.camera.fovYDegrees = static_cast<float>(readNumber(c["fov"], "camera.fov"));
+  if (c.contains("fov"))
+    s.camera.fovYDegrees = static_cast<float>(readNumber(c["fov"], "camera.fov"));
   s.autoCamera = false;
 }
 

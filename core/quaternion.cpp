@@ -1,7 +1,6 @@
 #include "quaternion.hpp"
 
 #include <array>
-
 #include <cmath>
 
 namespace gimbal {

@@ -51,9 +51,9 @@ enum class ExtractionBranch { Eps1 = 0, Eps2 = 1, Eps3 = 2, Eps4 = 3 };
 std::string_view toString(ExtractionBranch b);  // "eps1" .. "eps4"
 
 struct RobustExtraction {
-  EulerParams params;            // canonical (ε4 ≥ 0)
-  ExtractionBranch branch;       // the largest of the four candidates
-  Eigen::Vector4d candidates;    // 4ε1², 4ε2², 4ε3², 4ε4² from the diagonal
+  EulerParams params;          // canonical (ε4 ≥ 0)
+  ExtractionBranch branch;     // the largest of the four candidates
+  Eigen::Vector4d candidates;  // 4ε1², 4ε2², 4ε3², 4ε4² from the diagonal
 };
 
 // Robust "largest component first" extraction from an active R (§3), canonical (ε4 ≥ 0).

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/numbers.hpp"
 #include "cli/errors.hpp"
+#include "cli/numbers.hpp"
 #include "euler.hpp"
 #include "matrix.hpp"
 #include "quaternion.hpp"
@@ -48,8 +48,7 @@ KindSpec parseKind(const std::string& text) {
     if (auto parsed = EulerSequence::parse(seq)) return {Kind::Euler, *parsed};
     throw UsageError("unknown Euler sequence '" + seq + "'; valid: " + validSequences());
   }
-  throw UsageError("unknown kind '" + text +
-                   "'; valid: matrix, euler:SEQ, quaternion, axis-angle" +
+  throw UsageError("unknown kind '" + text + "'; valid: matrix, euler:SEQ, quaternion, axis-angle" +
                    " (SEQ one of: " + validSequences() + ")");
 }
 
@@ -115,8 +114,8 @@ Eigen::Matrix3d readRotation(const KindSpec& from, const std::vector<double>& v,
                          ", not 1; pass --normalize to scale it to unit length");
       }
       if (off > kWarnThreshold) {
-        std::cerr << "warning: the quaternion's norm is " << formatNumber(norm)
-                  << " (off by " << formatNumber(off) << "); normalising it\n";
+        std::cerr << "warning: the quaternion's norm is " << formatNumber(norm) << " (off by "
+                  << formatNumber(off) << "); normalising it\n";
       }
       return EulerParams::fromVector(e / norm).toActive();
     }
@@ -158,8 +157,8 @@ void addQuaternion(Output& out, const Eigen::Matrix3d& R) {
            << "  " << formatRow({e[0], e[1], e[2], e[3]}) << '\n'
            << "  robust extraction: branch " << toString(ex.branch)
            << ", the largest of the candidates 4ε1², 4ε2², 4ε3², 4ε4²\n"
-           << "  " << formatRow({ex.candidates[0], ex.candidates[1], ex.candidates[2],
-                                 ex.candidates[3]})
+           << "  "
+           << formatRow({ex.candidates[0], ex.candidates[1], ex.candidates[2], ex.candidates[3]})
            << '\n';
   out.json["quaternion"] = {e[0], e[1], e[2], e[3]};
 }
@@ -188,8 +187,7 @@ std::string describe(const EulerSequence& seq) {
          product;
 }
 
-void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R,
-              const Options& opt) {
+void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R, const Options& opt) {
   const EulerSolution sol = matrixToEuler(seq, R);
   const double unit = opt.radians ? 1.0 : rad2deg(1.0);
   const Eigen::Vector3d a = sol.angles * unit;

@@ -11,8 +11,8 @@
 #include <optional>
 #include <sstream>
 
-#include "cli/numbers.hpp"
 #include "cli/errors.hpp"
+#include "cli/numbers.hpp"
 #include "presets.hpp"
 #include "render/headless_renderer.hpp"
 #include "scene/build.hpp"
@@ -63,8 +63,10 @@ Sweep parseSweep(const std::string& text) {
   for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
   AppState probe;
   if (parts.size() != 4 || !sweptField(probe, parts[0])) {
-    throw UsageError("--sweep takes PARAM:FROM:TO:STEP with PARAM one of azimuth, elevation, "
-                     "alpha, beta, gamma; got '" + text + "'");
+    throw UsageError(
+        "--sweep takes PARAM:FROM:TO:STEP with PARAM one of azimuth, elevation, "
+        "alpha, beta, gamma; got '" +
+        text + "'");
   }
   const double from = parseFiniteNumber(parts[1]);
   const double to = parseFiniteNumber(parts[2]);
@@ -145,7 +147,8 @@ void runSnapshot(const Options& opt) {
     for (const auto& name : presetNames()) std::cout << name << '\n';
     return;
   }
-  if (opt.output.empty()) throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
+  if (opt.output.empty())
+    throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
   for (int size : {opt.width, opt.height}) {
     if (size < kMinSize || size > kMaxSize) {
       throw UsageError("--width and --height must be within " + std::to_string(kMinSize) + ".." +
@@ -167,8 +170,7 @@ void runSnapshot(const Options& opt) {
       try {
         validateState(frame);
       } catch (const StateError& e) {
-        throw UsageError("--sweep " + sweep->parameter + " = " + formatNumber(v) + ": " +
-                         e.what());
+        throw UsageError("--sweep " + sweep->parameter + " = " + formatNumber(v) + ": " + e.what());
       }
     }
     std::error_code ec;
@@ -194,15 +196,13 @@ void runSnapshot(const Options& opt) {
     std::snprintf(name, sizeof name, "frame-%04zu.png", i);
     const std::string path = (std::filesystem::path(opt.output) / name).string();
     if (writing.valid()) writing.get();  // rethrows the previous frame's write error
-    writing = std::async(std::launch::async, [image = std::move(image), path] {
-      writeImage(image, path);
-    });
+    writing = std::async(std::launch::async,
+                         [image = std::move(image), path] { writeImage(image, path); });
   }
   writing.get();
   std::cout << "wrote " << sweep->values.size() << " frames to " << opt.output << "/ ("
             << sweep->parameter << " " << formatNumber(sweep->values.front()) << " .. "
-            << formatNumber(sweep->values.back()) << ", " << snapshotter.backendName()
-            << ")\n";
+            << formatNumber(sweep->values.back()) << ", " << snapshotter.backendName() << ")\n";
 }
 
 }  // namespace

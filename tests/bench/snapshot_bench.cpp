@@ -41,10 +41,18 @@ void Sweep90Frames_1280x720_UI(benchmark::State& state) {
       benchmark::Counter(kSweepFrames, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-BENCHMARK(SnapshotProcess_1280x720_UI)->Unit(benchmark::kMillisecond)->UseRealTime()
-    ->Iterations(5)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(Sweep90Frames_1280x720_UI)->Unit(benchmark::kMillisecond)->UseRealTime()
-    ->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(SnapshotProcess_1280x720_UI)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(Sweep90Frames_1280x720_UI)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

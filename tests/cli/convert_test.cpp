@@ -31,7 +31,7 @@ std::size_t lineCount(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
-const std::vector<std::string> kSlideMatrix = {"1", "0", "0",    "0",  "0.5",
+const std::vector<std::string> kSlideMatrix = {"1",     "0", "0",    "0",  "0.5",
                                                "-0.87", "0", "0.87", "0.5"};
 
 TEST(Convert, SeedsWorkedExampleFromTheSlide) {
@@ -49,8 +49,8 @@ TEST(Convert, SeedsWorkedExampleFromTheSlide) {
 }
 
 TEST(Convert, PlainOutputNamesTheBranchAndTheExactAnswer) {
-  const CommandResult r = convert({"--from", "axis-angle", "--to", "quaternion", "1", "0", "0",
-                                   "60"});
+  const CommandResult r =
+      convert({"--from", "axis-angle", "--to", "quaternion", "1", "0", "0", "60"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("0.5000000"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0.8660254"), std::string::npos) << r.out;
@@ -74,14 +74,13 @@ TEST(Convert, GimbalLockSaysWhichCombinationIsDetermined) {
 
   const CommandResult plain =
       convert({"--from", "euler:ZYX", "--to", "euler:ZYX", "40", "90", "15"});
-  EXPECT_NE(plain.out.find("GIMBAL LOCK: only α−γ = 25.0000000° is determined"),
-            std::string::npos)
+  EXPECT_NE(plain.out.find("GIMBAL LOCK: only α−γ = 25.0000000° is determined"), std::string::npos)
       << plain.out;
 }
 
 TEST(Convert, JsonHoldsOnlyTheRequestedKeysAndMatchesTheLibrary) {
-  const auto j = convertJson({"--from", "euler:zyx", "--to", "matrix,quaternion,axis-angle",
-                              "-30", "10", "5"});
+  const auto j = convertJson(
+      {"--from", "euler:zyx", "--to", "matrix,quaternion,axis-angle", "-30", "10", "5"});
   EXPECT_EQ(j.size(), 3u);
   EXPECT_FALSE(j.contains("euler"));
 
@@ -101,8 +100,8 @@ TEST(Convert, JsonHoldsOnlyTheRequestedKeysAndMatchesTheLibrary) {
 }
 
 TEST(Convert, AllListsEveryRepresentationAndEverySequence) {
-  const auto j = convertJson({"--from", "quaternion", "--normalize", "--to", "all", "1", "2",
-                              "3", "4"});
+  const auto j =
+      convertJson({"--from", "quaternion", "--normalize", "--to", "all", "1", "2", "3", "4"});
   ASSERT_TRUE(j.contains("matrix") && j.contains("quaternion") && j.contains("axis_angle"));
   ASSERT_EQ(j.at("euler").size(), 24u);
   const Eigen::Matrix3d R =
@@ -134,9 +133,9 @@ TEST(Convert, PassiveReadsAndPrintsTheTranspose) {
 }
 
 TEST(Convert, ScalarFirstAndRadians) {
-  const auto j = convertJson({"--from", "quaternion", "--scalar-first", "--radians", "--to",
-                              "axis-angle", std::to_string(std::cos(0.25)), "0",
-                              std::to_string(std::sin(0.25)), "0"});
+  const auto j =
+      convertJson({"--from", "quaternion", "--scalar-first", "--radians", "--to", "axis-angle",
+                   std::to_string(std::cos(0.25)), "0", std::to_string(std::sin(0.25)), "0"});
   EXPECT_NEAR(j["axis_angle"]["angle"].get<double>(), 0.5, 1e-6);
   EXPECT_NEAR(j["axis_angle"]["axis"][1].get<double>(), 1.0, 1e-12);
 }
@@ -158,10 +157,9 @@ TEST(Convert, LargeDeviationsNeedTheRepairFlags) {
   EXPECT_EQ(convert(args).exitCode, 0);
 
   EXPECT_EQ(convert({"--from", "quaternion", "--to", "matrix", "0", "0", "0", "2"}).exitCode, 2);
-  EXPECT_EQ(
-      convert({"--from", "quaternion", "--to", "matrix", "--normalize", "0", "0", "0", "2"})
-          .exitCode,
-      0);
+  EXPECT_EQ(convert({"--from", "quaternion", "--to", "matrix", "--normalize", "0", "0", "0", "2"})
+                .exitCode,
+            0);
 }
 
 struct BadInput {
@@ -185,30 +183,36 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, ConvertBadInput,
     ::testing::Values(
         BadInput{"WrongCount", {"--from", "euler:ZYX", "--to", "matrix", "1", "2"}, "takes 3"},
-        BadInput{"NotANumber", {"--from", "euler:ZYX", "--to", "matrix", "1", "x", "3"},
+        BadInput{"NotANumber",
+                 {"--from", "euler:ZYX", "--to", "matrix", "1", "x", "3"},
                  "'x' is not a number"},
         BadInput{"NaN", {"--from", "euler:ZYX", "--to", "matrix", "1", "nan", "3"}, "finite"},
         BadInput{"Inf", {"--from", "euler:ZYX", "--to", "matrix", "1", "2", "-inf"}, "finite"},
-        BadInput{"UnknownKind", {"--from", "rodrigues", "--to", "matrix", "1", "2", "3"},
+        BadInput{"UnknownKind",
+                 {"--from", "rodrigues", "--to", "matrix", "1", "2", "3"},
                  "valid: matrix, euler:SEQ, quaternion, axis-angle"},
-        BadInput{"UnknownTarget", {"--from", "euler:ZYX", "--to", "matrix,foo", "1", "2", "3"},
+        BadInput{"UnknownTarget",
+                 {"--from", "euler:ZYX", "--to", "matrix,foo", "1", "2", "3"},
                  "unknown kind 'foo'"},
-        BadInput{"UnknownSequence", {"--from", "euler:ZZY", "--to", "matrix", "1", "2", "3"},
+        BadInput{"UnknownSequence",
+                 {"--from", "euler:ZZY", "--to", "matrix", "1", "2", "3"},
                  "XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ xyz"},
-        BadInput{"MixedCaseSequence", {"--from", "euler:Zyx", "--to", "matrix", "1", "2", "3"},
+        BadInput{"MixedCaseSequence",
+                 {"--from", "euler:Zyx", "--to", "matrix", "1", "2", "3"},
                  "unknown Euler sequence 'Zyx'"},
         BadInput{"Reflection",
-                 {"--from", "matrix", "--to", "quaternion", "-1", "0", "0", "0", "1", "0", "0",
-                  "0", "1"},
+                 {"--from", "matrix", "--to", "quaternion", "-1", "0", "0", "0", "1", "0", "0", "0",
+                  "1"},
                  "a reflection, not a rotation"},
-        BadInput{"Singular",
-                 {"--from", "matrix", "--to", "quaternion", "0", "0", "0", "0", "0", "0", "0",
-                  "0", "0"},
-                 "a reflection, not a rotation"},
-        BadInput{"ZeroQuaternion", {"--from", "quaternion", "--to", "matrix", "0", "0", "0", "0"},
+        BadInput{
+            "Singular",
+            {"--from", "matrix", "--to", "quaternion", "0", "0", "0", "0", "0", "0", "0", "0", "0"},
+            "a reflection, not a rotation"},
+        BadInput{"ZeroQuaternion",
+                 {"--from", "quaternion", "--to", "matrix", "0", "0", "0", "0"},
                  "zero quaternion"},
-        BadInput{"ZeroAxis", {"--from", "axis-angle", "--to", "matrix", "0", "0", "0", "10"},
-                 "nonzero"},
+        BadInput{
+            "ZeroAxis", {"--from", "axis-angle", "--to", "matrix", "0", "0", "0", "10"}, "nonzero"},
         BadInput{"MissingTo", {"--from", "matrix"}, "--to is required"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -50,16 +50,16 @@ TEST_P(GoldenImage, MatchesScreenshot) {
   const std::string goldenPath = std::string(GOLDEN_DIR) + "/" + g.preset + ".png";
 
   const test::CommandResult r = test::runCommand(
-      GIMBAL_LAB_EXE, {"snapshot", "--preset", g.preset, "--width", "1280", "--height", "720",
-                       "-o", actualPath});
+      GIMBAL_LAB_EXE,
+      {"snapshot", "--preset", g.preset, "--width", "1280", "--height", "720", "-o", actualPath});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_TRUE(fs::exists(goldenPath)) << goldenPath << " is missing; run `make screenshots`";
 
   const test::RgbaImage actual = test::loadPng(actualPath);
   const test::RgbaImage golden = test::loadPng(goldenPath);
   const test::ImageDifference d = test::compareImages(actual, golden);
-  ASSERT_TRUE(d.sameSize) << actual.width << "x" << actual.height << " vs " << golden.width
-                          << "x" << golden.height;
+  ASSERT_TRUE(d.sameSize) << actual.width << "x" << actual.height << " vs " << golden.width << "x"
+                          << golden.height;
   const bool pass = d.maxChannel <= g.maxThreshold && d.meanChannel <= g.meanThreshold;
   if (!pass) test::writeDiffPng(actual, golden, diffPath);
   EXPECT_TRUE(pass) << g.preset << ": max channel difference " << d.maxChannel << " (limit "
@@ -69,12 +69,11 @@ TEST_P(GoldenImage, MatchesScreenshot) {
                     << "\n  golden: " << goldenPath;
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GoldenImage, ::testing::ValuesIn(kGoldens),
-                         [](const auto& info) {
-                           std::string name = info.param.preset;
-                           for (char& c : name) c = c == '-' ? '_' : c;
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Presets, GoldenImage, ::testing::ValuesIn(kGoldens), [](const auto& info) {
+  std::string name = info.param.preset;
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+});
 
 // Every preset the executable lists has a golden, and every golden a preset.
 TEST(GoldenImage, EveryPresetIsCovered) {

@@ -78,7 +78,8 @@ TEST_F(Snapshot, OsMesaAndEglGiveTheSameImage) {
 
 TEST_F(Snapshot, TheGunMovesWithTheElevation) {
   const RgbaImage low = render({"--preset", "gunner-25", "--no-ui"}, "low.png");
-  const RgbaImage high = render({"--preset", "gunner-25", "--no-ui", "--elevation", "60"}, "hi.png");
+  const RgbaImage high =
+      render({"--preset", "gunner-25", "--no-ui", "--elevation", "60"}, "hi.png");
   EXPECT_GT(test::compareImages(low, high).pixelsDiffering, 500u);
   // The same elevation again changes nothing: the difference is the elevation's.
   const RgbaImage again = render({"--preset", "gunner-25", "--no-ui"}, "again.png");
@@ -100,9 +101,8 @@ TEST_F(Snapshot, TheLockHighlightAppearsOnlyAtLock) {
   EXPECT_GT(highlight(locked), 200u);
   EXPECT_EQ(highlight(free), 0u);
   // Moving β just off 90° releases the lock, and the highlight goes.
-  const RgbaImage near =
-      render({"--preset", "gimbal-zyx-lock", "--no-ui", "--euler", "ZYX", "40", "89", "15"},
-             "near.png");
+  const RgbaImage near = render(
+      {"--preset", "gimbal-zyx-lock", "--no-ui", "--euler", "ZYX", "40", "89", "15"}, "near.png");
   EXPECT_EQ(highlight(near), 0u);
 }
 
@@ -115,10 +115,11 @@ TEST_F(Snapshot, FlagsOverrideThePreset) {
 
 TEST_F(Snapshot, SweepWritesANumberedSeries) {
   const std::string out = path("frames");
-  const CommandResult r = snapshot({"--preset", "gunner-25", "--no-ui", "--width", "64",
-                                    "--height", "36", "--sweep", "elevation:0:90:30", "-o", out});
+  const CommandResult r = snapshot({"--preset", "gunner-25", "--no-ui", "--width", "64", "--height",
+                                    "36", "--sweep", "elevation:0:90:30", "-o", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  for (const char* name : {"frame-0000.png", "frame-0001.png", "frame-0002.png", "frame-0003.png"}) {
+  for (const char* name :
+       {"frame-0000.png", "frame-0001.png", "frame-0002.png", "frame-0003.png"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / name)) << name;
   }
   EXPECT_FALSE(fs::exists(fs::path(out) / "frame-0004.png"));
@@ -130,7 +131,8 @@ TEST_F(Snapshot, AStateFileWithThePresetsValuesGivesThePresetsImage) {
   const RgbaImage fromState = render({"--state", path("s.json"), "--no-ui"}, "s.png");
   const RgbaImage fromPreset = render({"--preset", "gunner-80", "--no-ui"}, "p.png");
   EXPECT_EQ(test::compareImages(fromState, fromPreset).pixelsDiffering, 0u);
-  const RgbaImage other = render({"--state", path("s.json"), "--no-ui", "--azimuth", "30"}, "o.png");
+  const RgbaImage other =
+      render({"--state", path("s.json"), "--no-ui", "--azimuth", "30"}, "o.png");
   EXPECT_GT(test::compareImages(fromState, other).pixelsDiffering, 500u);
 }
 
@@ -153,7 +155,8 @@ struct BadSnapshot {
 class SnapshotBadInput : public Snapshot, public ::testing::WithParamInterface<BadSnapshot> {};
 
 TEST_P(SnapshotBadInput, OneLineExit2AndNoFileLeftBehind) {
-  std::ofstream(path("corrupt.json")) << "{\n  \"scene\": \"gunner\",\n  \"gunner\": {\"elevation\": }\n}\n";
+  std::ofstream(path("corrupt.json"))
+      << "{\n  \"scene\": \"gunner\",\n  \"gunner\": {\"elevation\": }\n}\n";
   std::vector<std::string> args = GetParam().args;
   for (auto& a : args) {
     if (a.rfind("DIR/", 0) == 0) a = path(a.substr(4));
@@ -169,25 +172,27 @@ TEST_P(SnapshotBadInput, OneLineExit2AndNoFileLeftBehind) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SnapshotBadInput,
     ::testing::Values(
-        BadSnapshot{"UnknownPreset", {"--preset", "gunner-45", "-o", "DIR/x.png"},
+        BadSnapshot{"UnknownPreset",
+                    {"--preset", "gunner-45", "-o", "DIR/x.png"},
                     "valid: gimbal-zxz-lock, gimbal-zyx, gimbal-zyx-lock, gunner-25"},
         BadSnapshot{"UnknownScene", {"--scene", "cockpit", "-o", "DIR/x.png"}, "gunner"},
         BadSnapshot{"ElevationTooHigh", {"--elevation", "90.5", "-o", "DIR/x.png"}, "[-90, 90]"},
         BadSnapshot{"ElevationTooLow", {"--elevation", "-91", "-o", "DIR/x.png"}, "[-90, 90]"},
         BadSnapshot{"WidthTooLarge", {"--width", "8193", "-o", "DIR/x.png"}, "16..8192"},
         BadSnapshot{"HeightTooSmall", {"--height", "15", "-o", "DIR/x.png"}, "16..8192"},
-        BadSnapshot{"UnwritablePath", {"--preset", "gunner-25", "-o", "DIR/missing/x.png"},
-                    "cannot write"},
-        BadSnapshot{"CorruptState", {"--state", "DIR/corrupt.json", "-o", "DIR/x.png"},
-                    "line 3, column"},
-        BadSnapshot{"MissingState", {"--state", "DIR/none.json", "-o", "DIR/x.png"},
-                    "cannot read"},
-        BadSnapshot{"UnknownSequence", {"--euler", "ZZX", "1", "2", "3", "-o", "DIR/x.png"},
-                    "valid: XYZ"},
-        BadSnapshot{"UnknownBackend", {"--backend", "vulkan", "-o", "DIR/x.png"},
+        BadSnapshot{
+            "UnwritablePath", {"--preset", "gunner-25", "-o", "DIR/missing/x.png"}, "cannot write"},
+        BadSnapshot{
+            "CorruptState", {"--state", "DIR/corrupt.json", "-o", "DIR/x.png"}, "line 3, column"},
+        BadSnapshot{"MissingState", {"--state", "DIR/none.json", "-o", "DIR/x.png"}, "cannot read"},
+        BadSnapshot{
+            "UnknownSequence", {"--euler", "ZZX", "1", "2", "3", "-o", "DIR/x.png"}, "valid: XYZ"},
+        BadSnapshot{"UnknownBackend",
+                    {"--backend", "vulkan", "-o", "DIR/x.png"},
                     "valid: osmesa, egl, auto"},
         BadSnapshot{"BadSweep", {"--sweep", "roll:0:90:10", "-o", "DIR/f"}, "PARAM:FROM:TO:STEP"},
-        BadSnapshot{"SweepPastTheZenith", {"--sweep", "elevation:0:120:10", "-o", "DIR/f"},
+        BadSnapshot{"SweepPastTheZenith",
+                    {"--sweep", "elevation:0:120:10", "-o", "DIR/f"},
                     "elevation = 100"},
         BadSnapshot{"NoOutput", {"--preset", "gunner-25"}, "-o"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -81,7 +81,8 @@ TEST(StateJson, MissingKeysKeepTheBase) {
 }
 
 TEST(StateJson, SyntaxErrorsGiveLineAndColumn) {
-  const std::string e = errorOf("{\n  \"scene\": \"gunner\",\n  \"gunner\": {\"elevation\": 2x}\n}");
+  const std::string e =
+      errorOf("{\n  \"scene\": \"gunner\",\n  \"gunner\": {\"elevation\": 2x}\n}");
   EXPECT_NE(e.find("line 3, column"), std::string::npos) << e;
   EXPECT_EQ(e.find("json.exception"), std::string::npos) << e;
 }

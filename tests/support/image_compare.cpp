@@ -13,7 +13,8 @@ RgbaImage loadPng(const std::string& path) {
   int w = 0, h = 0, channels = 0;
   stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (!data) throw std::runtime_error("cannot load " + path + ": " + stbi_failure_reason());
-  RgbaImage image{w, h, std::vector<std::uint8_t>(data, data + static_cast<std::size_t>(w) * h * 4)};
+  RgbaImage image{w, h,
+                  std::vector<std::uint8_t>(data, data + static_cast<std::size_t>(w) * h * 4)};
   stbi_image_free(data);
   return image;
 }

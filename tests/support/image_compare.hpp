@@ -22,8 +22,8 @@ RgbaImage loadPng(const std::string& path);
 
 struct ImageDifference {
   bool sameSize = false;
-  int maxChannel = 0;       // the largest |a − b| over all pixels and channels
-  double meanChannel = 0;   // the mean |a − b| over all pixels and channels
+  int maxChannel = 0;      // the largest |a − b| over all pixels and channels
+  double meanChannel = 0;  // the mean |a − b| over all pixels and channels
   std::size_t pixelsDiffering = 0;
 };
 ImageDifference compareImages(const RgbaImage& a, const RgbaImage& b);
