@@ -36,19 +36,21 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 test: deps build
 	cd $(BUILD_DIR) && ctest --output-on-failure
 
-# Until the window exists, the app's main job is the lessons' worked examples.
+# The window when there is a display. Without one, the gunner presets rendered headlessly
+# through `snapshot`, so `make run` still shows something and succeeds.
 GL := ./$(BUILD_DIR)/gimbal-lab
+RUN_SNAPSHOTS := $(BUILD_DIR)/run-snapshots
 run: deps build
-	@echo "== Seed 000's worked example: a 60° turn about x, typed from the slide"
-	@$(GL) convert --from matrix --to quaternion,axis-angle 1 0 0  0 0.5 -0.87  0 0.87 0.5
-	@echo; echo "== Z-Y-X at β = +90° (α = 40°, γ = 15°): gimbal lock, only α−γ is determined"
-	@$(GL) convert --from euler:ZYX --to matrix,euler:ZYX 40 90 15
-	@echo; echo "== ... and at β = −90°: only α+γ is determined"
-	@$(GL) convert --from euler:ZYX --to matrix,euler:ZYX 40 -90 15
-	@echo; echo "== Eigen's eulerAngles gives 150°/170°/−175° for this pose; the canonical answer:"
-	@$(GL) convert --from euler:ZYX --to euler:ZYX,quaternion -30 10 5
-	@echo; echo "== Near 180°: the robust extraction picks the largest component"
-	@$(GL) convert --from axis-angle --to quaternion 1 1 0 179.9
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  $(GL) window; \
+	else \
+	  echo "make run: no display (DISPLAY/WAYLAND_DISPLAY unset); rendering the gunner presets instead"; \
+	  mkdir -p $(RUN_SNAPSHOTS) && \
+	  for p in $$($(GL) snapshot --list-presets | grep '^gunner-'); do \
+	    $(GL) snapshot --preset $$p -o $(RUN_SNAPSHOTS)/$$p.png || exit 1; \
+	  done; \
+	  echo "make run: the snapshots are in $$(cd $(RUN_SNAPSHOTS) && pwd)/"; \
+	fi
 
 # Regenerates the golden images on purpose (the tests never do). Look at each one before
 # committing it.

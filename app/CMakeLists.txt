@@ -25,6 +25,7 @@ target_link_libraries(gimbal_state PUBLIC gimbal_core PRIVATE nlohmann_json::nlo
 add_subdirectory(render)
 add_subdirectory(scene)
 add_subdirectory(ui)
+add_subdirectory(window)
 
 add_executable(gimbal-lab
   main.cpp
@@ -33,6 +34,6 @@ add_executable(gimbal-lab
   cli/snapshot.cpp)
 target_include_directories(gimbal-lab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_state gimbal_render gimbal_scene
-                                         gimbal_ui CLI11::CLI11 nlohmann_json::nlohmann_json)
+                                         gimbal_ui gimbal_window CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,8 +7,9 @@
 #include <string>
 
 #include "cli/convert.hpp"
-#include "cli/snapshot.hpp"
 #include "cli/errors.hpp"
+#include "cli/snapshot.hpp"
+#include "window/window_command.hpp"
 
 namespace {
 
@@ -20,8 +21,8 @@ void restartWithHugePages(char** argv) {
   constexpr const char* kTunable = "glibc.malloc.hugetlb=1";
   const char* current = std::getenv("GLIBC_TUNABLES");
   if (current && std::string(current).find("glibc.malloc.hugetlb") != std::string::npos) return;
-  const std::string tunables = current && *current ? std::string(current) + ":" + kTunable
-                                                   : std::string(kTunable);
+  const std::string tunables =
+      current && *current ? std::string(current) + ":" + kTunable : std::string(kTunable);
   setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
   execv("/proc/self/exe", argv);
 }
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   restartWithHugePages(argv);
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);  // none: the window
   app.footer(
       "Run 'gimbal-lab COMMAND --help' for a command's options.\n"
       "Conventions: active R (v_world = R v_body) unless --passive; quaternions scalar last\n"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
       "      the gunner's mount at the zenith, with one effective DOF");
   gimbal::cli::addConvertCommand(app);
   gimbal::cli::addSnapshotCommand(app);
+  gimbal::cli::addWindowCommand(app);
 
   try {
     app.parse(argc, argv);

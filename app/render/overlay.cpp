@@ -88,7 +88,8 @@ void Overlay::beginFrame(int width, int height) {
 }
 
 void Overlay::drawLabels(const scene::Scene& scene, int width, int height) {
-  ImDrawList* drawList = ImGui::GetForegroundDrawList();
+  // Behind the panels, over the scene: a label never covers a control or a readout.
+  ImDrawList* drawList = ImGui::GetBackgroundDrawList();
   const ImU32 shadow = IM_COL32(0, 0, 0, 200);
   for (const scene::Label& label : scene.labels) {
     Eigen::Vector2f pixel;

@@ -40,7 +40,7 @@ class Overlay {
   // mode) and makes this overlay's ImGui context current for the panel code.
   void beginFrame(int width, int height);
   // Draws each label at the pixel its world point projects to, skipping those behind the
-  // camera. Call between beginFrame and endFrame.
+  // camera, under the ImGui windows. Call between beginFrame and endFrame.
   void drawLabels(const scene::Scene& scene, int width, int height);
   // Ends the frame and draws it into the bound framebuffer.
   void endFrame();

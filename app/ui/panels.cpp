@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -20,13 +21,25 @@ const ImVec4 kPinned{1.00f, 0.10f, 0.90f, 1.0f};  // the scene's lock highlight
 const ImVec4 kCarrier{0.30f, 0.85f, 1.00f, 1.0f};
 const ImVec4 kDim{0.75f, 0.75f, 0.78f, 1.0f};
 
-// Fixed in the top-left corner, sized to its contents, so snapshots are reproducible.
-bool beginPanel(const char* title) {
-  ImGui::SetNextWindowPos(ImVec2(12, 12), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.80f);
-  return ImGui::Begin(title, nullptr,
-                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+constexpr ImGuiWindowFlags kFixedPanel = ImGuiWindowFlags_AlwaysAutoResize |
+                                         ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse;
+
+// Fixed in a corner (`pivot` (0, 0) top-left, (1, 1) bottom-right), sized to its contents,
+// so snapshots are reproducible.
+bool beginPanel(const char* title, bool highContrast, ImVec2 pivot = ImVec2(0, 0)) {
+  const float margin = 12.0f * uiUnit();
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(
+      ImVec2(pivot.x > 0 ? display.x - margin : margin, pivot.y > 0 ? display.y - margin : margin),
+      ImGuiCond_Always, pivot);
+  ImGui::SetNextWindowBgAlpha(highContrast ? 1.0f : 0.80f);
+  // Every panel's title bar in the focused colour: which window ImGui focused last depends
+  // on the order panels appeared in, and a snapshot must not depend on that history.
+  ImGui::PushStyleColor(ImGuiCol_TitleBg, ImGui::GetStyleColorVec4(ImGuiCol_TitleBgActive));
+  const bool open = ImGui::Begin(title, nullptr, kFixedPanel);
+  ImGui::PopStyleColor();
+  return open;
 }
 
 void bigText(ImFont* bigFont, const ImVec4& color, const char* text) {
@@ -50,9 +63,9 @@ const char* combinationName(LockCombination c) {
 
 }  // namespace
 
-void drawGunnerPanel(const AppState& state, ImFont* bigFont) {
+void drawGunnerPanel(const AppState& state, ImFont* bigFont, bool highContrast) {
   const GunnerMount mount{deg2rad(state.azimuthDeg), deg2rad(state.elevationDeg)};
-  if (!beginPanel("Gunner's ring mount")) {
+  if (!beginPanel("Gunner's ring mount", highContrast)) {
     ImGui::End();
     return;
   }
@@ -85,7 +98,7 @@ void drawGunnerPanel(const AppState& state, ImFont* bigFont) {
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, mix(kBad, kGood, ease));
   char easeText[16];
   std::snprintf(easeText, sizeof easeText, "%.0f %%", 100.0 * ease);
-  ImGui::ProgressBar(ease, ImVec2(360, 0), easeText);
+  ImGui::ProgressBar(ease, ImVec2(360 * uiUnit(), 0), easeText);
   ImGui::PopStyleColor();
   if (dof < 2) {
     ImGui::TextColored(kBad, "lost: the direction across the azimuth plane;");
@@ -94,8 +107,8 @@ void drawGunnerPanel(const AppState& state, ImFont* bigFont) {
   ImGui::End();
 }
 
-void drawGimbalPanel(const AppState& state, ImFont* bigFont) {
-  if (!beginPanel("Euler gimbal")) {
+void drawGimbalPanel(const AppState& state, ImFont* bigFont, bool highContrast) {
+  if (!beginPanel("Euler gimbal", highContrast)) {
     ImGui::End();
     return;
   }
@@ -122,7 +135,9 @@ void drawGimbalPanel(const AppState& state, ImFont* bigFont) {
   // depend on β alone (pinned); the others carry only the determined combination.
   Eigen::Matrix3d moved = eulerToMatrix(*seq, angles + Eigen::Vector3d(0.3, 0.0, 0.7));
   if (state.passiveMatrix) moved.transposeInPlace();
-  if (ImGui::BeginTable("matrix", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame)) {
+  if (ImGui::BeginTable("matrix", 3,
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
+                            ImGuiTableFlags_NoHostExtendX)) {
     for (int r = 0; r < 3; ++r) {
       ImGui::TableNextRow();
       for (int c = 0; c < 3; ++c) {
@@ -171,12 +186,155 @@ void drawGimbalPanel(const AppState& state, ImFont* bigFont) {
   ImGui::End();
 }
 
-void drawPanels(const AppState& state, ImFont* bigFont) {
-  if (state.scene == SceneKind::Gunner) {
-    drawGunnerPanel(state, bigFont);
-  } else {
-    drawGimbalPanel(state, bigFont);
+float uiUnit() { return ImGui::GetFontSize() / 20.0f; }
+
+namespace {
+
+// The 12 sequences written as intrinsic (upper case); the extrinsic ones are the same
+// letters in lower case.
+const char* const kSequences[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                                  "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+
+struct Controls {
+  PanelResult& result;
+  const PanelOptions& options;
+
+  // The slider's frame, without its label: where a click sets the value.
+  void remember(const char* name, float frameWidth) {
+    if (!options.widgetRects) return;
+    const ImVec2 min = ImGui::GetItemRectMin();
+    const ImVec2 size = ImGui::GetItemRectSize();
+    (*options.widgetRects)[name] = ImVec4(min.x, min.y, frameWidth, size.y);
   }
+
+  // A degree slider; Ctrl+click types an exact value (ImGui's default). `clamp` keeps typed
+  // values inside the range too, for elevation, whose range the state requires.
+  void angle(const char* label, const char* name, double& value, double min, double max,
+             bool clamp = false) {
+    const float width = 220 * uiUnit();
+    ImGui::SetNextItemWidth(width);
+    if (ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &min, &max, "%.1f°",
+                            clamp ? ImGuiSliderFlags_AlwaysClamp : ImGuiSliderFlags_None)) {
+      result.changed = true;
+    }
+    remember(name, width);
+  }
+
+  void snaps(const char* what, double& value, std::initializer_list<double> degrees) {
+    ImGui::Text("snap %s:", what);
+    for (double d : degrees) {
+      ImGui::SameLine();
+      char label[16];
+      std::snprintf(label, sizeof label, "%g°", d);
+      if (ImGui::Button(label)) {
+        value = d;
+        result.changed = true;
+      }
+    }
+  }
+
+  void button(const char* label, Action action, bool sameLine = true) {
+    if (sameLine) ImGui::SameLine();
+    if (ImGui::Button(label)) result.actions.push_back(action);
+  }
+
+  void sequencePicker(AppState& state) {
+    const auto seq = EulerSequence::parse(state.sequence);
+    const bool intrinsic = !seq || seq->intrinsic;
+    std::string upper = state.sequence;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    ImGui::SetNextItemWidth(100 * uiUnit());
+    if (ImGui::BeginCombo("##sequence", upper.c_str())) {
+      for (const char* name : kSequences) {
+        if (ImGui::Selectable(name, upper == name)) {
+          state.sequence = name;
+          if (!intrinsic) {
+            for (char& c : state.sequence) c = static_cast<char>(std::tolower(c));
+          }
+          result.changed = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("intrinsic", intrinsic) && !intrinsic) {
+      state.sequence = upper;
+      result.changed = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::RadioButton("extrinsic", !intrinsic) && intrinsic) {
+      for (char& c : upper) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      state.sequence = upper;
+      result.changed = true;
+    }
+  }
+};
+
+void drawControls(AppState& state, const PanelOptions& options, PanelResult& result) {
+  // In the corner each scene's auto camera leaves freest: below the gunner's sky dome,
+  // above the gimbal's rings and clear of its lock label.
+  const ImVec2 corner = state.scene == SceneKind::Gunner ? ImVec2(1, 1) : ImVec2(1, 0);
+  if (!beginPanel("Controls", options.highContrast, corner)) {
+    ImGui::End();
+    return;
+  }
+  Controls c{result, options};
+  int scene = state.scene == SceneKind::Gunner ? 0 : 1;
+  ImGui::Text("scene");
+  ImGui::SameLine();
+  bool sceneChanged = ImGui::RadioButton("gunner", &scene, 0);
+  ImGui::SameLine();
+  sceneChanged |= ImGui::RadioButton("gimbal", &scene, 1);
+  if (sceneChanged) {
+    state.scene = scene == 0 ? SceneKind::Gunner : SceneKind::Gimbal;
+    result.changed = true;
+  }
+  ImGui::Separator();
+  if (state.scene == SceneKind::Gunner) {
+    c.angle("azimuth a", "azimuth", state.azimuthDeg, -180.0, 180.0);
+    c.angle("elevation e", "elevation", state.elevationDeg, -90.0, 90.0, true);
+    c.snaps("e", state.elevationDeg, {0, 25, 80, 90});
+    if (ImGui::Checkbox("enemy plane", &state.showTarget)) result.changed = true;
+  } else {
+    c.sequencePicker(state);
+    c.angle("α", "alpha", state.alphaDeg, -180.0, 180.0);
+    c.angle("β", "beta", state.betaDeg, -180.0, 180.0);
+    c.angle("γ", "gamma", state.gammaDeg, -180.0, 180.0);
+    c.snaps("β", state.betaDeg, {0, 25, 80, 90, -90});
+    if (ImGui::Checkbox("passive matrix C = Rᵀ", &state.passiveMatrix)) result.changed = true;
+  }
+  ImGui::Separator();
+  c.button("reset", Action::Reset, false);
+  c.button(options.playing ? "pause sweep" : "play sweep", Action::TogglePlay);
+  ImGui::Text("camera");
+  c.button("auto", Action::CameraAuto, false);
+  if (state.scene == SceneKind::Gunner) c.button("gunner's eye", Action::CameraBarrel);
+  c.button("side", Action::CameraSide);
+  c.button("top", Action::CameraTop);
+  c.button("lessons", Action::ToggleLessons, false);
+  c.button("help (F1)", Action::ToggleHelp);
+  c.button("save", Action::SaveState, false);
+  c.button("load", Action::LoadState);
+  c.button("screenshot", Action::Screenshot);
+  ImGui::End();
+}
+
+}  // namespace
+
+PanelResult editPanels(AppState& state, ImFont* bigFont, const PanelOptions& options) {
+  PanelResult result;
+  if (state.scene == SceneKind::Gunner) {
+    drawGunnerPanel(state, bigFont, options.highContrast);
+  } else {
+    drawGimbalPanel(state, bigFont, options.highContrast);
+  }
+  drawControls(state, options, result);
+  return result;
+}
+
+void drawPanels(const AppState& state, ImFont* bigFont) {
+  AppState copy = state;
+  editPanels(copy, bigFont);
 }
 
 }  // namespace gimbal::ui

@@ -1,0 +1,31 @@
+// The window layout remembered between runs, in $XDG_CONFIG_HOME/gimbal-lab/layout.json
+// (~/.config/gimbal-lab/ without it), never in the working directory:
+//
+//   {"window": {"x": 80, "y": 60, "width": 1600, "height": 900}, "fontScale": 1.25,
+//    "highContrast": false, "lessons": true}
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace gimbal::window {
+
+struct Layout {
+  std::optional<int> x, y;  // unset: the window manager places the window
+  int width = 1600;
+  int height = 900;
+  float fontScale = 1.0f;
+  bool highContrast = false;
+  bool lessonsOpen = false;
+};
+
+// $XDG_CONFIG_HOME/gimbal-lab, or $HOME/.config/gimbal-lab; empty if neither is set.
+std::string configDirectory();
+
+// The saved layout, or the defaults if there is none. A file that cannot be parsed gives
+// the defaults and a one-line `warning` (it is then replaced on the next save).
+Layout loadLayout(const std::string& path, std::string& warning);
+// Creates the directory and writes the file atomically; throws FileError on failure.
+void saveLayout(const std::string& path, const Layout& layout);
+
+}  // namespace gimbal::window

@@ -1,0 +1,19 @@
+# The interactive window. The X tests start their own X server: ctest runs them through
+# xvfb-run, one server per run. -noreset keeps the server's state (the pointer position)
+# when its last client, such as an xdotool command, disconnects. The rest need no display.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+
+add_executable(window_tests window_test.cpp app_process.cpp)
+target_link_libraries(window_tests PRIVATE gimbal_test_support gimbal_state GTest::gtest_main)
+target_compile_definitions(window_tests PRIVATE GIMBAL_LAB_EXE="$<TARGET_FILE:gimbal-lab>")
+add_dependencies(window_tests gimbal-lab)
+add_test(NAME window.x11
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24 -noreset"
+                 $<TARGET_FILE:window_tests> --gtest_filter=WindowX11.*)
+add_test(NAME window.no_display
+         COMMAND $<TARGET_FILE:window_tests> --gtest_filter=WindowNoDisplay.*)
+set_tests_properties(window.x11 PROPERTIES TIMEOUT 120)
+
+add_executable(window_unit_tests window_units_test.cpp)
+target_link_libraries(window_unit_tests PRIVATE gimbal_window GTest::gtest_main)
+gtest_discover_tests(window_unit_tests)
