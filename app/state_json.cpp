@@ -112,9 +112,8 @@ void validateState(const AppState& s) {
     throw StateError("elevation must be within [-90, 90] degrees");
   }
   if (!EulerSequence::parse(s.sequence)) {
-    std::string valid;
-    for (const auto& n : EulerSequence::allNames()) valid += (valid.empty() ? "" : " ") + n;
-    throw StateError("unknown Euler sequence '" + s.sequence + "'; valid: " + valid);
+    throw StateError("unknown Euler sequence '" + s.sequence +
+                     "'; valid: " + EulerSequence::allNamesText());
   }
   for (double v : {s.azimuthDeg, s.elevationDeg, s.alphaDeg, s.betaDeg, s.gammaDeg,
                    s.targetAzimuthDeg, s.targetElevationDeg}) {

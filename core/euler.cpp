@@ -88,6 +88,15 @@ const std::vector<std::string>& EulerSequence::allNames() {
   return names;
 }
 
+const std::string& EulerSequence::allNamesText() {
+  static const std::string text = [] {
+    std::string joined;
+    for (const auto& name : allNames()) joined += (joined.empty() ? "" : " ") + name;
+    return joined;
+  }();
+  return text;
+}
+
 std::string EulerSequence::name() const {
   const std::string_view letters = intrinsic ? kUpperAxes : kLowerAxes;
   return {letters[axes[0]], letters[axes[1]], letters[axes[2]]};

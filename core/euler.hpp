@@ -22,6 +22,8 @@ struct EulerSequence {
   static std::optional<EulerSequence> parse(std::string_view text);
   // The 24 valid strings: 12 intrinsic (upper case) then 12 extrinsic (lower case).
   static const std::vector<std::string>& allNames();
+  // The same, separated by spaces, for the messages that list the valid sequences.
+  static const std::string& allNamesText();
 
   std::string name() const;
   // Proper Euler (first axis == third axis, e.g. ZXZ) vs Tait–Bryan (all distinct).

@@ -33,12 +33,6 @@ struct KindSpec {
   EulerSequence sequence;  // for Kind::Euler
 };
 
-std::string validSequences() {
-  std::string out;
-  for (const auto& name : EulerSequence::allNames()) out += (out.empty() ? "" : " ") + name;
-  return out;
-}
-
 KindSpec parseKind(const std::string& text) {
   if (text == "matrix") return {Kind::Matrix, {}};
   if (text == "quaternion") return {Kind::Quaternion, {}};
@@ -46,10 +40,11 @@ KindSpec parseKind(const std::string& text) {
   if (text.rfind("euler:", 0) == 0) {
     const std::string seq = text.substr(6);
     if (auto parsed = EulerSequence::parse(seq)) return {Kind::Euler, *parsed};
-    throw UsageError("unknown Euler sequence '" + seq + "'; valid: " + validSequences());
+    throw UsageError("unknown Euler sequence '" + seq +
+                     "'; valid: " + EulerSequence::allNamesText());
   }
   throw UsageError("unknown kind '" + text + "'; valid: matrix, euler:SEQ, quaternion, axis-angle" +
-                   " (SEQ one of: " + validSequences() + ")");
+                   " (SEQ one of: " + EulerSequence::allNamesText() + ")");
 }
 
 std::size_t numberCount(Kind kind) {
