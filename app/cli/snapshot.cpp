@@ -10,6 +10,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include "cli/errors.hpp"
 #include "cli/numbers.hpp"
@@ -162,10 +163,12 @@ void runSnapshot(const Options& opt) {
   const AppState state = resolveState(opt);
   const std::optional<Sweep> sweep =
       opt.sweep.empty() ? std::nullopt : std::optional<Sweep>(parseSweep(opt.sweep));
+  // Every frame's state is made and checked before the first renders, so a bad range
+  // writes nothing.
+  std::vector<AppState> frames;
   if (sweep) {
-    // Check every frame's state before rendering the first, so a bad range writes nothing.
     for (double v : sweep->values) {
-      AppState frame = state;
+      AppState& frame = frames.emplace_back(state);
       *sweptField(frame, sweep->parameter) = v;
       try {
         validateState(frame);
@@ -188,10 +191,8 @@ void runSnapshot(const Options& opt) {
   // Each frame's PNG is encoded on a second thread while the next frame renders: encoding
   // is a quarter of a frame's time and needs no GL.
   std::future<void> writing;
-  for (std::size_t i = 0; i < sweep->values.size(); ++i) {
-    AppState frame = state;
-    *sweptField(frame, sweep->parameter) = sweep->values[i];
-    render::Image image = snapshotter.render(frame, opt.width, opt.height);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    render::Image image = snapshotter.render(frames[i], opt.width, opt.height);
     char name[32];
     std::snprintf(name, sizeof name, "frame-%04zu.png", i);
     const std::string path = (std::filesystem::path(opt.output) / name).string();
