@@ -1,4 +1,3 @@
-#version 330 core
 // Sky gradient and an infinite ground plane z = 0 with a grid that fades into the horizon.
 // Each pixel's view ray comes from the inverse view-projection (background.vert), so the
 // horizon is exactly where the ground plane meets the sky. Ground pixels write their true

@@ -1,4 +1,3 @@
-#version 330 core
 // One triangle that covers the screen, carrying each corner's view ray. For a perspective
 // projection the far-plane point's w is a positive constant, so its xyz alone is the ray
 // direction, and it varies linearly across the screen: interpolating it is exact.

@@ -1,4 +1,3 @@
-#version 330 core
 // Directional light + ambient + Blinn–Phong specular; `emissive` blends towards unlit and
 // `opacity` is the alpha that translucent meshes are blended with.
 in vec3 worldPosition;

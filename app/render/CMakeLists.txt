@@ -14,12 +14,12 @@ target_include_directories(gimbal_glad PUBLIC ${GLAD_DIR}/include)
 set_target_properties(gimbal_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # GLSL sources from shaders/, embedded as raw string literals so the executable runs from
-# any directory.
+# any directory. They have no #version line: render/gl.hpp prepends GLSL 3.30 core or ES 3.00.
 set(SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(SHADER_FILES
   ${SHADER_DIR}/background.vert ${SHADER_DIR}/background.frag
   ${SHADER_DIR}/mesh.vert ${SHADER_DIR}/mesh.frag
-  ${SHADER_DIR}/line.vert ${SHADER_DIR}/line.geom ${SHADER_DIR}/line.frag)
+  ${SHADER_DIR}/line.vert ${SHADER_DIR}/line.frag)
 set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 embed_files(${SHADER_OUT}/shaders gimbal::render::shaders ${SHADER_FILES})
 

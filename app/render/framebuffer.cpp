@@ -1,8 +1,8 @@
 #include "render/framebuffer.hpp"
 
-#include <glad/gl.h>
-
 #include <cstring>
+
+#include "render/gl.hpp"
 
 namespace gimbal::render {
 
@@ -89,8 +89,7 @@ void Framebuffer::bind() const {
 void Framebuffer::clear() const {
   bind();
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1.0);
+  glClearColor(0, 0, 0, 1);  // and depth to 1, the clear depth nothing here changes
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 

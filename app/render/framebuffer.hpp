@@ -37,8 +37,13 @@ class Framebuffer {
   // Keeps a copy of the multisampled colour and depth samples, tagged with `tag` (the
   // inputs that determined them), so a later frame that would draw the same samples can copy
   // them back instead. The copy costs as much memory again (32 bytes a pixel), so above
-  // kMaxSavedPixels nothing is kept; resize() drops it.
+  // kMaxSavedPixels nothing is kept; resize() drops it. OpenGL ES 3.0 (WebGL2) cannot blit
+  // into a multisampled framebuffer, so there nothing is ever kept.
+#ifdef __EMSCRIPTEN__
+  static constexpr long kMaxSavedPixels = 0;
+#else
   static constexpr long kMaxSavedPixels = 3840L * 2160L;  // 4K UHD: 265 MB kept
+#endif
   void saveSamples(std::vector<std::uint32_t> tag);
   // The tag of the saved samples; empty when nothing is saved.
   const std::vector<std::uint32_t>& savedTag() const { return savedTag_; }

@@ -1,8 +1,8 @@
 #include "render/gl_program.hpp"
 
-#include <glad/gl.h>
-
 #include <vector>
+
+#include "render/gl.hpp"
 
 namespace gimbal::render {
 
@@ -26,14 +26,13 @@ std::string infoLog(GLuint object, bool isProgram) {
 
 GLuint compile(GLenum stage, const char* source, const char* label, std::string& error) {
   GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
+  const char* sources[] = {kGlslPrologue, source};
+  glShaderSource(shader, 2, sources, nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const char* stageName = stage == GL_VERTEX_SHADER     ? "vertex"
-                            : stage == GL_GEOMETRY_SHADER ? "geometry"
-                                                          : "fragment";
+    const char* stageName = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
     error = std::string(label) + " " + stageName + " shader: " + infoLog(shader, false);
     glDeleteShader(shader);
     return 0;
@@ -45,14 +44,13 @@ GLuint compile(GLenum stage, const char* source, const char* label, std::string&
 
 GlProgram::~GlProgram() { glDeleteProgram(id_); }
 
-bool GlProgram::build(const char* label, const char* vertex, const char* geometry,
-                      const char* fragment, std::string& error) {
-  const GLenum stages[] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
-  const char* sources[] = {vertex, geometry, fragment};
+bool GlProgram::build(const char* label, const char* vertex, const char* fragment,
+                      std::string& error) {
+  const GLenum stages[] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
+  const char* sources[] = {vertex, fragment};
   std::vector<GLuint> shaders;
   bool ok = true;
-  for (int i = 0; i < 3 && ok; ++i) {
-    if (!sources[i]) continue;
+  for (int i = 0; i < 2 && ok; ++i) {
     const GLuint shader = compile(stages[i], sources[i], label, error);
     ok = shader != 0;
     if (ok) shaders.push_back(shader);

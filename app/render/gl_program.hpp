@@ -12,10 +12,9 @@ class GlProgram {
   GlProgram(const GlProgram&) = delete;
   GlProgram& operator=(const GlProgram&) = delete;
 
-  // Compiles and links; `geometry` may be null. On failure returns false with the stage
-  // name, `label` and the driver's log in `error`.
-  bool build(const char* label, const char* vertex, const char* geometry, const char* fragment,
-             std::string& error);
+  // Compiles (each source after kGlslPrologue) and links. On failure returns false with
+  // the stage name, `label` and the driver's log in `error`.
+  bool build(const char* label, const char* vertex, const char* fragment, std::string& error);
   unsigned id() const { return id_; }
   int uniform(const char* name) const;
 

@@ -1,8 +1,8 @@
 #include "render/headless_renderer.hpp"
 
-#include <glad/gl.h>
-
 #include <cstdio>
+
+#include "render/gl.hpp"
 
 namespace gimbal::render {
 

@@ -125,7 +125,8 @@ void Overlay::endFrame(bool holdForeground) {
   foreground_ = ImDrawData();
   ImDrawList* list = ImGui::GetForegroundDrawList();
   // ImGui appends the foreground list last, and only when it holds something.
-  if (!holdForeground || data->CmdListsCount == 0 || data->CmdLists[data->CmdListsCount - 1] != list) {
+  if (!holdForeground || data->CmdListsCount == 0 ||
+      data->CmdLists[data->CmdListsCount - 1] != list) {
     ImGui_ImplOpenGL3_RenderDrawData(data);
     return;
   }

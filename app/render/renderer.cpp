@@ -1,7 +1,5 @@
 #include "render/renderer.hpp"
 
-#include <glad/gl.h>
-
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/gl.hpp"
 #include "shaders.hpp"
 
 namespace gimbal::render {
@@ -52,11 +51,10 @@ std::vector<std::size_t> drawOrder(const scene::Scene& scene) {
 
 std::unique_ptr<Renderer> Renderer::create(std::string& error) {
   std::unique_ptr<Renderer> renderer(new Renderer());
-  if (!renderer->background_.build("background", shaders::background_vert, nullptr,
-                                   shaders::background_frag, error) ||
-      !renderer->mesh_.build("mesh", shaders::mesh_vert, nullptr, shaders::mesh_frag, error) ||
-      !renderer->line_.build("line", shaders::line_vert, shaders::line_geom, shaders::line_frag,
-                             error)) {
+  if (!renderer->background_.build("background", shaders::background_vert, shaders::background_frag,
+                                   error) ||
+      !renderer->mesh_.build("mesh", shaders::mesh_vert, shaders::mesh_frag, error) ||
+      !renderer->line_.build("line", shaders::line_vert, shaders::line_frag, error)) {
     return nullptr;
   }
   glGenVertexArrays(1, &renderer->emptyVao_);
@@ -64,12 +62,21 @@ std::unique_ptr<Renderer> Renderer::create(std::string& error) {
   glGenBuffers(1, &renderer->lineVbo_);
   glBindVertexArray(renderer->lineVao_);
   glBindBuffer(GL_ARRAY_BUFFER, renderer->lineVbo_);
-  constexpr GLsizei stride = 7 * sizeof(float);  // position xyz, colour rgba
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  // One instance per segment (line.vert): its start and end vertices, each position xyz
+  // and colour rgba, are attributes 0–1 and 2–3.
+  constexpr int kVertexFloats = 7;
+  constexpr GLsizei stride = 2 * kVertexFloats * sizeof(float);
+  for (GLuint end = 0; end < 2; ++end) {
+    const std::size_t vertex = end * kVertexFloats * sizeof(float);
+    glEnableVertexAttribArray(2 * end);
+    glVertexAttribPointer(2 * end, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(vertex));
+    glEnableVertexAttribArray(2 * end + 1);
+    glVertexAttribPointer(2 * end + 1, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(vertex + 3 * sizeof(float)));
+    glVertexAttribDivisor(2 * end, 1);
+    glVertexAttribDivisor(2 * end + 1, 1);
+  }
   glBindVertexArray(0);
   return renderer;
 }
@@ -343,7 +350,8 @@ void Renderer::drawLines(const scene::Scene& scene, const Eigen::Matrix4f& viewP
       glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
                    data.data(), GL_STREAM_DRAW);
       glUniform1f(width, batch.widthPx);
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(batch.vertices.size() / 2 * 2));
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4,
+                            static_cast<GLsizei>(batch.vertices.size() / 2));
     }
   }
   glDepthMask(GL_TRUE);
