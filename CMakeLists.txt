@@ -11,6 +11,13 @@ endif()
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
                     $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>)
 
+if(EMSCRIPTEN)
+  include(cmake/Web.cmake)
+  add_subdirectory(core)
+  add_subdirectory(app)
+  return()
+endif()
+
 # BUILD_TESTING (on by default) builds the tests and benchmarks.
 include(CTest)
 # GIMBAL_FUZZ builds the libFuzzer targets of tests/fuzz with clang, and every library they

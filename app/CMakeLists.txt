@@ -35,6 +35,7 @@ add_library(gimbal_labs STATIC
   state/json_fields.cpp
   state/state_json.cpp
   state/presets.cpp
+  web/state_link.cpp
   ${PRESETS_BASE}.cpp)
 target_include_directories(gimbal_labs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -42,6 +43,11 @@ target_link_libraries(gimbal_labs
   PUBLIC gimbal_core gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_files)
 
+# The browser's page (make web) or the desktop's window and executable.
+if(EMSCRIPTEN)
+  add_subdirectory(web)
+  return()
+endif()
 add_subdirectory(window)
 
 add_executable(gimbal-lab

@@ -62,6 +62,7 @@ void drawControls(AppState& state, const Labs& labs, const PanelOptions& options
   button(result, "save", Command::SaveState, false);
   button(result, "load", Command::LoadState);
   button(result, "screenshot", Command::Screenshot);
+  if (options.copyLink) button(result, "copy link", Command::CopyLink);
 }
 
 }  // namespace

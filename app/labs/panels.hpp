@@ -30,6 +30,7 @@ struct PanelOptions {
   bool playing = false;  // the lab plays: the button says "pause"
   bool highContrast = false;
   ui::WidgetRects* widgetRects = nullptr;  // filled when not null
+  bool copyLink = false;                   // a "copy link" button (the browser's page)
   // The lessons' section, drawn between the readout and the Controls when not null; it
   // returns whether it changed the state, and clears `open` when the user closes it.
   std::function<bool(bool& open)> lessons;

@@ -55,6 +55,9 @@ class WindowContext : public GlContext {
   virtual void pollEvents() = 0;
   virtual bool shouldClose() const = 0;
   virtual void framebufferSize(int& width, int& height) const = 0;
+  // How many framebuffer pixels a "96 dpi pixel" is: the monitor's content scale, or the
+  // browser's device pixel ratio. Text is rasterised at this scale.
+  virtual float contentScale() const = 0;
   virtual GLFWwindow* handle() const = 0;  // for ImGui_ImplGlfw and input callbacks
 };
 

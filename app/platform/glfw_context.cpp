@@ -29,6 +29,11 @@ class GlfwContext final : public WindowContext {
   void framebufferSize(int& width, int& height) const override {
     glfwGetFramebufferSize(window_, &width, &height);
   }
+  float contentScale() const override {
+    float x = 1.0f, unusedY = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &unusedY);
+    return x;
+  }
   GLFWwindow* handle() const override { return window_; }
 
  protected:

@@ -11,11 +11,14 @@
 
 namespace gimbal::render {
 
-// Prepended to every shader in shaders/, which is written once for both languages.
+// The GLSL version (ImGui's backend takes it), and the prologue prepended to every shader
+// in shaders/, which is written once for both languages.
 #ifdef __EMSCRIPTEN__
+inline constexpr const char* kGlslVersion = "#version 300 es";
 inline constexpr const char* kGlslPrologue =
     "#version 300 es\nprecision highp float;\nprecision highp int;\n";
 #else
+inline constexpr const char* kGlslVersion = "#version 330 core";
 inline constexpr const char* kGlslPrologue = "#version 330 core\n";
 #endif
 

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "render/camera.hpp"
+#include "render/gl.hpp"
 #include "render/label_layout.hpp"
 #include "scene/high_contrast.hpp"
 
@@ -62,7 +63,7 @@ std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::str
       return nullptr;
     }
   }
-  overlay->rendererReady_ = ImGui_ImplOpenGL3_Init("#version 330 core");
+  overlay->rendererReady_ = ImGui_ImplOpenGL3_Init(kGlslVersion);
   if (!overlay->rendererReady_) {
     error = "ImGui's OpenGL3 backend failed to initialise";
     return nullptr;

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "text/printable.hpp"
 
@@ -62,8 +64,18 @@ std::string describe(const Json& value) {
 
 std::string numberText(double value) {
   char buffer[32];
+#ifdef __EMSCRIPTEN__
+  // Emscripten 3.1.6's libc++ has no floating-point to_chars: the fewest %g digits that
+  // read back as the same double (in a message, as short as to_chars' but in %g's format).
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+#else
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
   return std::string(buffer, end);
+#endif
 }
 
 void checkAngle(double value, const std::string& where) {

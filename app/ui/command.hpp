@@ -39,6 +39,7 @@ enum class Command {
   SaveState,
   LoadState,
   Screenshot,
+  CopyLink,
   Quit,
 };
 
@@ -78,6 +79,7 @@ inline constexpr Command kAllCommands[] = {
     Command::SaveState,
     Command::LoadState,
     Command::Screenshot,
+    Command::CopyLink,
     Command::Quit,
 };
 

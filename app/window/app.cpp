@@ -1,9 +1,14 @@
 #include "window/app.hpp"
 
-#include <glad/gl.h>
-// glad provides the GL declarations; GLFW must not include the system GL header too.
+#include "render/gl.hpp"
+// render/gl.hpp provides the GL declarations; GLFW must not include another GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+
+#include "web/browser.hpp"
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +35,10 @@ WindowApp* appOf(GLFWwindow* window) {
   return static_cast<WindowApp*>(glfwGetWindowUserPointer(window));
 }
 
+#ifndef __EMSCRIPTEN__
 // A remembered size from a larger monitor is cut to the primary monitor's work area, and a
 // remembered position off every monitor is dropped (the window manager places the window).
+// (In the browser the page decides the size.)
 void fitToMonitors(Layout& layout) {
   if (!glfwInit()) return;  // createWindow then says why
   GLFWmonitor* primary = glfwGetPrimaryMonitor();
@@ -50,6 +57,7 @@ void fitToMonitors(Layout& layout) {
   layout.x.reset();
   layout.y.reset();
 }
+#endif
 
 bool followsState(const labs::Lab& lab, labs::CameraView view) {
   for (const labs::CameraPreset& preset : lab.cameraPresets()) {
@@ -79,7 +87,9 @@ bool WindowApp::setUp(std::string& error) {
     std::string warning;
     layout_ = loadLayout(layoutPath_, warning);
     if (!warning.empty()) std::cerr << "gimbal-lab: " << printable(warning) << '\n';
+#ifndef __EMSCRIPTEN__
     fitToMonitors(layout_);
+#endif
   }
   const int width = options_.width.value_or(layout_.width);
   const int height = options_.height.value_or(layout_.height);
@@ -93,14 +103,14 @@ bool WindowApp::setUp(std::string& error) {
   window_ = platform::createWindow(width, height, kTitle, error);
   if (!window_) return false;
   GLFWwindow* handle = window_->handle();
+#ifndef __EMSCRIPTEN__  // placing and pacing a desktop window; a page sizes and paces its canvas
   if (layout_.x && layout_.y && !options_.width && !options_.height) {
     glfwSetWindowPos(handle, *layout_.x, *layout_.y);
   }
   // HiDPI where window coordinates are pixels (X11): the default size is meant at 96 dpi,
   // so grow it by the content scale. (Where the framebuffer is already scaled, as on
   // Wayland or macOS, the window manager does this itself.)
-  float contentScale = 1.0f, unusedY = 1.0f;
-  glfwGetWindowContentScale(handle, &contentScale, &unusedY);
+  const float contentScale = window_->contentScale();
   int fbW = 0, fbH = 0;
   glfwGetFramebufferSize(handle, &fbW, &fbH);
   const bool firstRunDefaultSize = !options_.width && !options_.height && !layoutPath_.empty() &&
@@ -111,6 +121,7 @@ bool WindowApp::setUp(std::string& error) {
   }
   // Measuring frame times needs frames as fast as they come; elsewhere sync to the display.
   glfwSwapInterval(options_.benchFrames > 0 || options_.frames > 0 ? 0 : 1);
+#endif
 
   // Our callbacks go in before ImGui's backend, which then calls them from its own.
   glfwSetWindowUserPointer(handle, this);
@@ -126,11 +137,6 @@ bool WindowApp::setUp(std::string& error) {
   glfwSetCharCallback(handle, [](GLFWwindow* w, unsigned) { appOf(w)->wake(); });
   glfwSetWindowRefreshCallback(handle, [](GLFWwindow* w) { appOf(w)->wake(); });
   glfwSetFramebufferSizeCallback(handle, [](GLFWwindow* w, int, int) { appOf(w)->wake(); });
-  glfwSetWindowContentScaleCallback(handle, [](GLFWwindow* w, float, float) {
-    WindowApp* app = appOf(w);
-    app->rebuildOverlay();
-    app->wake();
-  });
 
   renderer_ = render::Renderer::create(error);
   if (!renderer_) return false;
@@ -145,8 +151,8 @@ bool WindowApp::setUp(std::string& error) {
 bool WindowApp::makeOverlay(std::string& error) {
   GLFWwindow* handle = window_->handle();
   overlay_.reset();  // restores our GLFW callbacks before the new backend chains them
-  float contentScale = 1.0f, unusedY = 1.0f;
-  glfwGetWindowContentScale(handle, &contentScale, &unusedY);
+  const float contentScale = window_->contentScale();
+  overlayContentScale_ = contentScale;
   int windowW = 1, windowH = 1, fbW = 1, fbH = 1;
   glfwGetWindowSize(handle, &windowW, &windowH);
   glfwGetFramebufferSize(handle, &fbW, &fbH);
@@ -169,6 +175,8 @@ bool WindowApp::makeOverlay(std::string& error) {
 // ---- frames ---------------------------------------------------------------------------
 
 void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
+  // Moved to a screen of another scale (or the browser zoomed): fonts for the new one.
+  if (window_->contentScale() != overlayContentScale_) rebuildOverlay_ = true;
   if (rebuildOverlay_) {
     rebuildOverlay_ = false;
     std::string error;
@@ -201,6 +209,9 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   panelOptions.playing = lab().playing();
   panelOptions.highContrast = highContrast_;
   panelOptions.widgetRects = widgetRectsPath_.empty() ? nullptr : &widgetRects_;
+#ifdef __EMSCRIPTEN__
+  panelOptions.copyLink = true;
+#endif
   panelOptions.lessonsOpen = &showLessons_;
   panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, *view, style, open); };
   const labs::PanelResult result =
@@ -238,6 +249,9 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   overlay_->drawForeground();
   window_->swapBuffers();
   if (!widgetRectsPath_.empty()) writeWidgetRects();
+#ifdef __EMSCRIPTEN__
+  web::frameDrawn();
+#endif
   // Frames follow until the motion has stopped and a still frame has been drawn.
   if (quality == SceneQuality::Moving) wake();
 }
@@ -344,13 +358,29 @@ void WindowApp::writeWidgetRects() {
 
 // ---- the loop -------------------------------------------------------------------------
 
+void WindowApp::tick() {
+  const double now = glfwGetTime();
+  if (animating()) {
+    if (now < nextAnimationFrame_ && pendingFrames_ == 0) return;
+    stepAnimation(std::min(now - lastTick_, 0.1));
+    nextAnimationFrame_ = now + kAnimationFrameSeconds;
+  }
+  lastTick_ = now;
+  // F12 saves the still framebuffer, so its frame is drawn still even while things move.
+  drawFrame(screenshotRequested_ ? std::optional(SceneQuality::Still) : std::nullopt);
+  if (screenshotRequested_) {
+    screenshotRequested_ = false;
+    status(files_.saveScreenshot(framebuffer_->read()));
+  }
+  if (pendingFrames_ > 0) --pendingFrames_;
+}
+
 void WindowApp::runInteractive() {
-  double last = glfwGetTime();
-  double nextAnimationFrame = last;
+  lastTick_ = nextAnimationFrame_ = glfwGetTime();
   while (!window_->shouldClose()) {
     if (animating()) {
       // Animation frames at 60 Hz, woken early by input; no busy loop in between.
-      glfwWaitEventsTimeout(std::max(0.0, nextAnimationFrame - glfwGetTime()));
+      glfwWaitEventsTimeout(std::max(0.0, nextAnimationFrame_ - glfwGetTime()));
     } else if (pendingFrames_ > 0) {
       window_->pollEvents();
     } else if (glfwGetTime() < toastUntil_) {
@@ -360,31 +390,38 @@ void WindowApp::runInteractive() {
       glfwWaitEvents();  // idle: sleep until something happens
       wake();
     }
-    const double now = glfwGetTime();
-    if (animating()) {
-      if (now < nextAnimationFrame && pendingFrames_ == 0) continue;
-      stepAnimation(std::min(now - last, 0.1));
-      nextAnimationFrame = now + kAnimationFrameSeconds;
-    }
-    last = now;
-    // F12 saves the still framebuffer, so its frame is drawn still even while things move.
-    drawFrame(screenshotRequested_ ? std::optional(SceneQuality::Still) : std::nullopt);
-    if (screenshotRequested_) {
-      screenshotRequested_ = false;
-      const std::string path = files_.nextScreenshotPath();
-      std::string error;
-      status(writeScreenshot(path, error) ? "saved the screenshot to " + path : error);
-    }
-    if (pendingFrames_ > 0) --pendingFrames_;
+    tick();
   }
 }
+
+#ifdef __EMSCRIPTEN__
+void WindowApp::browserFrame() {
+  // Events came in as callbacks since the last refresh; a notice that ran out needs a frame
+  // to go.
+  if (toastUntil_ > 0.0 && glfwGetTime() >= toastUntil_) {
+    toastUntil_ = 0.0;
+    wake();
+  }
+  if (animating() || pendingFrames_ > 0) tick();
+}
+#endif
 
 int WindowApp::run() {
   std::string error;
   if (!setUp(error)) {
     std::cerr << "gimbal-lab: cannot open the window: " << printable(error) << '\n';
+#ifdef __EMSCRIPTEN__
+    web::pageMessage("Gimbal Lab could not start: " + printable(error));
+#endif
     return 1;
   }
+#ifdef __EMSCRIPTEN__
+  // The browser runs the loop: this never returns, and the app lives on with the page.
+  lastTick_ = nextAnimationFrame_ = glfwGetTime();
+  emscripten_set_main_loop_arg([](void* app) { static_cast<WindowApp*>(app)->browserFrame(); },
+                               this, 0, true);
+  return 0;
+#else
   int exitCode = 0;
   if (options_.frames > 0) {
     exitCode = runFramesMode();
@@ -407,6 +444,7 @@ int WindowApp::run() {
   renderer_.reset();
   window_.reset();
   return exitCode;
+#endif
 }
 
 }  // namespace gimbal::window

@@ -34,6 +34,8 @@ class WindowApp {
   void onCursor(double x, double y);
   void onScroll(double steps);
   void wake() { pendingFrames_ = kFramesAfterEvent; }
+  // A state file's text, chosen in the browser's file picker (`name` is the file's).
+  void loadStateText(const std::string& name, const std::string& text);
   void rebuildOverlay() { rebuildOverlay_ = true; }
 
  private:
@@ -69,7 +71,14 @@ class WindowApp {
   void stepAnimation(double dt);
   void saveLayoutOnExit();
   void writeWidgetRects();
+  // One turn of the frame loop, once the events have come in: steps a running lab, draws,
+  // saves a requested screenshot.
+  void tick();
   void runInteractive();
+#ifdef __EMSCRIPTEN__
+  // The browser calls this at each display refresh; it draws only when tick() would.
+  void browserFrame();
+#endif
 
   // commands.cpp
   void perform(ui::Command command, bool shift = false);
@@ -79,8 +88,9 @@ class WindowApp {
   void changeFontScale(float scale);
   void toggleFullscreen();
   void loadState();
-  // The framebuffer as a PNG; false with `error` (one line) if it could not be written.
-  bool writeScreenshot(const std::string& path, std::string& error);
+  // `loaded` replaces the state, and `message` says so.
+  void adopt(const AppState& loaded, const std::string& message);
+  void copyLink();
   void status(const std::string& message);
   void stopLabs();
   void sayWhoseKey(int key, bool shift);
@@ -137,6 +147,8 @@ class WindowApp {
   int dragButton_ = -1;
   double lastX_ = 0.0, lastY_ = 0.0;
   int pendingFrames_ = kFramesAfterEvent;
+  double lastTick_ = 0.0, nextAnimationFrame_ = 0.0;  // glfwGetTime seconds
+  float overlayContentScale_ = 0.0f;  // the content scale the overlay's fonts were made for
   bool screenshotRequested_ = false;
 
   std::string widgetRectsPath_;  // GIMBAL_LAB_WIDGET_RECTS: for tests that click controls

@@ -1,5 +1,4 @@
 // The window's commands, from the key table, the lab's own keys and the panels' buttons.
-#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -9,10 +8,14 @@
 #include <iostream>
 
 #include "labs/panels.hpp"
-#include "render/image.hpp"
+#include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "window/app.hpp"
 #include "window/key_bindings.hpp"
+#ifdef __EMSCRIPTEN__
+#include "web/browser.hpp"
+#include "web/state_link.hpp"
+#endif
 
 namespace gimbal::window {
 
@@ -217,6 +220,9 @@ void WindowApp::perform(Command command, bool shift) {
     case Command::Screenshot:
       screenshotRequested_ = true;
       break;
+    case Command::CopyLink:
+      copyLink();
+      break;
     case Command::Quit:
       glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
       break;
@@ -275,24 +281,37 @@ void WindowApp::toggleFullscreen() {
 void WindowApp::loadState() {
   std::string message;
   if (std::optional<AppState> loaded = files_.loadState(state_, message)) {
-    state_ = *loaded;
-    stopLabs();
-    cameraView_ = state_.camera ? std::nullopt : std::optional(labs::CameraView::Auto);
+    adopt(*loaded, message);
+  } else {
+    status(message);
   }
+}
+
+void WindowApp::loadStateText(const std::string& name, const std::string& text) {
+  try {
+    adopt(stateFromJson(text, state_), "loaded the state from " + name);
+  } catch (const std::exception& e) {
+    status("could not load the state from " + name + ": " + e.what() + "; kept the current state");
+  }
+}
+
+void WindowApp::adopt(const AppState& loaded, const std::string& message) {
+  validateState(loaded);  // throws StateError, and nothing has changed
+  state_ = loaded;
+  stopLabs();
+  cameraView_ = state_.camera ? std::nullopt : std::optional(labs::CameraView::Auto);
   status(message);
 }
 
-bool WindowApp::writeScreenshot(const std::string& path, std::string& error) {
-  const render::Image image = framebuffer_->read();
-  if (image.width == 0) {
-    error = "could not save the screenshot: nothing drawn yet";
-    return false;
-  }
-  if (!render::writePng(image, path, error)) {
-    error = "could not save the screenshot: " + error;
-    return false;
-  }
-  return true;
+void WindowApp::copyLink() {
+  keepValid();
+#ifdef __EMSCRIPTEN__
+  web::shareLink(web::stateFragment(state_));
+  status("copied a link to this scene");
+#else
+  glfwSetClipboardString(window_->handle(), stateToJson(state_).c_str());
+  status("copied the state (its JSON) to the clipboard");
+#endif
 }
 
 // Messages go to stdout and, for a few seconds, into the scene (so they are seen in

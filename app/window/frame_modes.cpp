@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/image.hpp"
 #include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "window/app.hpp"
@@ -20,8 +21,8 @@ int WindowApp::runFramesMode() {
     drawFrame();
   }
   std::string error;
-  if (!writeScreenshot(options_.screenshot, error)) {
-    std::cerr << "gimbal-lab: " << printable(error) << '\n';
+  if (!render::writePng(framebuffer_->read(), options_.screenshot, error)) {
+    std::cerr << "gimbal-lab: could not save the screenshot: " << printable(error) << '\n';
     return 1;
   }
   std::cout << "wrote " << options_.screenshot << " (" << framebuffer_->width() << "x"

@@ -1,6 +1,5 @@
 // The mouse on the scene: left-drag orbits, right-drag pans, the wheel zooms; while a lab
 // captures input (try-to-aim), a left-drag points instead, through the ray under the mouse.
-#include <glad/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>

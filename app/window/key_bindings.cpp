@@ -52,6 +52,7 @@ const std::vector<KeyBinding>& keyBindings() {
       {GLFW_KEY_S, true, "Ctrl+S", Command::SaveState, false},
       {GLFW_KEY_O, true, "Ctrl+O", Command::LoadState, false},
       {GLFW_KEY_F12, false, "F12", Command::Screenshot, false},
+      {GLFW_KEY_L, true, "Ctrl+L", Command::CopyLink, false},
       {GLFW_KEY_Q, true, "Ctrl+Q", Command::Quit, false},
   };
   return table;
@@ -167,6 +168,12 @@ std::string describe(Command command, const labs::Lab& lab) {
       return "load the state file";
     case Command::Screenshot:
       return "save a screenshot PNG";
+    case Command::CopyLink:
+#ifdef __EMSCRIPTEN__
+      return "copy a link to this scene";
+#else
+      return "copy the state (its JSON) to the clipboard";
+#endif
     case Command::Quit:
       return "quit";
   }

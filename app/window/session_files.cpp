@@ -1,9 +1,8 @@
 #include "window/session_files.hpp"
 
-#include <cstring>
-#include <ctime>
 #include <filesystem>
 
+#include "render/image.hpp"
 #include "state/state_json.hpp"
 
 namespace gimbal::window {
@@ -42,17 +41,19 @@ std::optional<AppState> SessionFiles::loadState(const AppState& current,
   }
 }
 
-std::string SessionFiles::nextScreenshotPath() const {
-  char name[64];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(name, sizeof name, "gimbal-lab-%Y%m%d-%H%M%S.png", std::localtime(&now));
+std::string SessionFiles::saveScreenshot(const render::Image& image) const {
+  if (image.width == 0) return "could not save the screenshot: nothing drawn yet";
+  const std::string name = screenshotName();
   const std::filesystem::path dir = screenshotDir_.empty() ? std::filesystem::current_path()
                                                            : std::filesystem::path(screenshotDir_);
   std::filesystem::path path = dir / name;
   for (int i = 2; std::filesystem::exists(path); ++i) {  // two in one second
-    path = dir / (std::string(name, std::strlen(name) - 4) + "-" + std::to_string(i) + ".png");
+    path = dir / (name.substr(0, name.size() - 4) + "-" + std::to_string(i) + ".png");
   }
-  return std::filesystem::absolute(path).string();
+  const std::string absolute = std::filesystem::absolute(path).string();
+  std::string error;
+  if (!render::writePng(image, absolute, error)) return "could not save the screenshot: " + error;
+  return "saved the screenshot to " + absolute;
 }
 
 }  // namespace gimbal::window

@@ -1,10 +1,14 @@
 // The files a window session reads and writes besides its layout: the state file (Ctrl+S
 // and Ctrl+O) and the F12 screenshots. Each operation returns the message the user sees.
+// The desktop's are files (session_files.cpp); the browser's are downloads and the file
+// picker (web/session_files_web.cpp).
 #pragma once
 
+#include <ctime>
 #include <optional>
 #include <string>
 
+#include "render/image.hpp"
 #include "state/state.hpp"
 
 namespace gimbal::window {
@@ -13,6 +17,14 @@ namespace gimbal::window {
 // XDG_CONFIG_HOME nor HOME says where the configuration goes.
 inline constexpr const char* kNoStateFile =
     "no state file: XDG_CONFIG_HOME and HOME are both unset; start with --state FILE";
+
+// A screenshot's name for now: gimbal-lab-YYYYMMDD-HHMMSS.png.
+inline std::string screenshotName() {
+  char name[64];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(name, sizeof name, "gimbal-lab-%Y%m%d-%H%M%S.png", std::localtime(&now));
+  return name;
+}
 
 class SessionFiles {
  public:
@@ -23,11 +35,12 @@ class SessionFiles {
   // "saved ..." or why it could not.
   std::string saveState(const AppState& state) const;
   // The file applied on top of `current`, or none with `message` saying why (the
-  // current state is then kept; loading never writes).
+  // current state is then kept; loading never writes). In the browser: always none, and
+  // the file picker opens (WindowApp::loadStateText takes the file).
   std::optional<AppState> loadState(const AppState& current, std::string& message) const;
-  // A new absolute path in the screenshot directory (the current one by default):
-  // gimbal-lab-YYYYMMDD-HHMMSS.png, with -2, -3, ... for more in the same second.
-  std::string nextScreenshotPath() const;
+  // Saves the image as gimbal-lab-YYYYMMDD-HHMMSS.png, with -2, -3, ... for more in the
+  // same second, in the screenshot directory (the current one by default).
+  std::string saveScreenshot(const render::Image& image) const;
 
   const std::string& statePath() const { return statePath_; }
 

@@ -1,0 +1,31 @@
+# The browser's page: the window app (app/window) on a WebGL2 canvas, with the browser's
+# session files and links (app/web). Everything the page needs lands in site/, which any
+# static file server can host.
+set(SITE_DIR ${PROJECT_BINARY_DIR}/site)
+set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)  # render::OverlayOptions' font
+set(WINDOW_DIR ${PROJECT_SOURCE_DIR}/app/window)
+add_executable(gimbal-lab
+  web_main.cpp
+  browser.cpp
+  session_files_web.cpp
+  ${WINDOW_DIR}/app.cpp
+  ${WINDOW_DIR}/camera_control.cpp
+  ${WINDOW_DIR}/commands.cpp
+  ${WINDOW_DIR}/help.cpp
+  ${WINDOW_DIR}/input.cpp
+  ${WINDOW_DIR}/key_bindings.cpp
+  ${WINDOW_DIR}/layout.cpp
+  ${WINDOW_DIR}/window_app.cpp)
+target_include_directories(gimbal-lab PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_scene
+                                         gimbal_ui gimbal_files gimbal_text
+                                         nlohmann_json::nlohmann_json)
+# The font is packed at the path the overlay opens; the heap grows with the canvas.
+target_link_options(gimbal-lab PRIVATE
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
+  -sEXPORTED_FUNCTIONS=_main,_gimbal_lab_load_state -sEXPORTED_RUNTIME_METHODS=ccall
+  --preload-file ${FONT}@${FONT})
+set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SITE_DIR} SUFFIX .js)
+# Emscripten's own HTML output fails in 3.1.6 (docs/web.md), so the page is ours.
+add_custom_command(TARGET gimbal-lab POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/index.html ${SITE_DIR}/index.html)

@@ -1,0 +1,69 @@
+#include "web/browser.hpp"
+
+#include <emscripten.h>
+
+#include <cstdlib>
+
+// clang-format off
+EM_JS(char*, js_page_fragment, (), {
+  const fragment = location.hash.replace(/^#/, "");
+  try {
+    return allocateUTF8(decodeURIComponent(fragment));
+  } catch (e) {  // a stray '%': the text as it is, for the app to reject
+    return allocateUTF8(fragment);
+  }
+});
+
+EM_JS(void, js_download, (const char* name, const void* data, int size, const char* type), {
+  const bytes = HEAPU8.slice(data, data + size);
+  gimbalLabPage.download(UTF8ToString(name), new Blob([bytes], {type: UTF8ToString(type)}));
+});
+
+EM_JS(void, js_download_png, (const char* name, const void* rgba, int width, int height), {
+  const canvas = document.createElement("canvas");
+  canvas.width = width;
+  canvas.height = height;
+  const pixels = new ImageData(new Uint8ClampedArray(HEAPU8.slice(rgba, rgba + width * height * 4)),
+                               width, height);
+  canvas.getContext("2d").putImageData(pixels, 0, 0);
+  const fileName = UTF8ToString(name);
+  canvas.toBlob(function(blob) { gimbalLabPage.download(fileName, blob); }, "image/png");
+});
+
+EM_JS(void, js_share_link, (const char* fragment), {
+  gimbalLabPage.shareLink(UTF8ToString(fragment));
+});
+
+EM_JS(void, js_choose_state_file, (), { gimbalLabPage.chooseStateFile(); });
+
+EM_JS(void, js_page_message, (const char* text), { gimbalLabPage.message(UTF8ToString(text)); });
+
+EM_JS(void, js_frame_drawn, (), { gimbalLab.frames += 1; });
+// clang-format on
+
+namespace gimbal::web {
+
+std::string pageFragment() {
+  char* text = js_page_fragment();
+  std::string fragment(text);
+  std::free(text);
+  return fragment;
+}
+
+void downloadText(const std::string& name, const std::string& text) {
+  js_download(name.c_str(), text.data(), static_cast<int>(text.size()), "application/json");
+}
+
+void downloadPng(const std::string& name, const render::Image& image) {
+  js_download_png(name.c_str(), image.rgba.data(), image.width, image.height);
+}
+
+void shareLink(const std::string& fragment) { js_share_link(fragment.c_str()); }
+
+void chooseStateFile() { js_choose_state_file(); }
+
+void pageMessage(const std::string& text) { js_page_message(text.c_str()); }
+
+void frameDrawn() { js_frame_drawn(); }
+
+}  // namespace gimbal::web

@@ -1,0 +1,29 @@
+// What the page does for the app where the desktop would use files and the clipboard:
+// downloads, uploads, links and messages (the JavaScript is browser.cpp's and index.html's).
+#pragma once
+
+#include <string>
+
+#include "render/image.hpp"
+
+namespace gimbal::web {
+
+// The URL's fragment (after '#'), as the page was opened.
+std::string pageFragment();
+// Offers `text` as a download named `name`.
+void downloadText(const std::string& name, const std::string& text);
+// Offers the image as a PNG download named `name` (the browser encodes it).
+void downloadPng(const std::string& name, const render::Image& image);
+// Puts the page's address with this fragment in the address bar and on the clipboard, and
+// keeps it as gimbalLab.link for the page's tests.
+void shareLink(const std::string& fragment);
+// Opens the browser's file picker; the chosen file's text comes back through the exported
+// gimbal_lab_load_state (web_main.cpp).
+void chooseStateFile();
+// A line in the page's message box, over the canvas: the app's notices are in the scene, but
+// a message about the link itself must be readable by a test too.
+void pageMessage(const std::string& text);
+// Called after each drawn frame: gimbalLab.frames counts them, so a test waits for drawing.
+void frameDrawn();
+
+}  // namespace gimbal::web

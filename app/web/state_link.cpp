@@ -1,0 +1,87 @@
+#include "web/state_link.hpp"
+
+#include <cstdint>
+
+#include "state/presets.hpp"
+#include "state/state_json.hpp"
+
+namespace gimbal::web {
+
+namespace {
+
+constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
+constexpr const char* kPresetKey = "preset=";
+constexpr const char* kStateKey = "state=";
+
+int sextet(char c) {
+  if (c >= 'A' && c <= 'Z') return c - 'A';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+  if (c >= '0' && c <= '9') return c - '0' + 52;
+  if (c == '-') return 62;
+  if (c == '_') return 63;
+  return -1;
+}
+
+bool startsWith(const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+std::string encodeBase64Url(const std::string& bytes) {
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (unsigned char byte : bytes) {
+    bits = (bits << 8) | byte;
+    count += 8;
+    while (count >= 6) {
+      count -= 6;
+      out += kAlphabet[(bits >> count) & 63];
+    }
+  }
+  if (count > 0) out += kAlphabet[(bits << (6 - count)) & 63];
+  return out;
+}
+
+std::optional<std::string> decodeBase64Url(const std::string& text) {
+  if (text.size() % 4 == 1) return std::nullopt;  // no byte count leaves one character over
+  std::string out;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (char c : text) {
+    const int value = sextet(c);
+    if (value < 0) return std::nullopt;
+    bits = (bits << 6) | static_cast<std::uint32_t>(value);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> count) & 0xFF);
+    }
+  }
+  return out;
+}
+
+std::string stateFragment(const AppState& state) {
+  return kStateKey + encodeBase64Url(stateToJson(state));
+}
+
+std::optional<AppState> stateFromFragment(const std::string& fragment, const AppState& base) {
+  const std::string text = !fragment.empty() && fragment[0] == '#' ? fragment.substr(1) : fragment;
+  if (text.empty()) return std::nullopt;
+  if (startsWith(text, kPresetKey)) {
+    AppState state =
+        stateFromJson(presetJson(text.substr(std::char_traits<char>::length(kPresetKey))), base);
+    validateState(state);
+    return state;
+  }
+  if (startsWith(text, kStateKey)) {
+    const std::optional<std::string> json =
+        decodeBase64Url(text.substr(std::char_traits<char>::length(kStateKey)));
+    if (!json) throw StateError("the link's state is not URL-safe base64");
+    AppState state = stateFromJson(*json, base);
+    validateState(state);
+    return state;
+  }
+  throw StateError("the link asks for neither #preset=NAME nor #state=...");
+}
+
+}  // namespace gimbal::web

@@ -1,0 +1,40 @@
+// The browser page's program: the window app on the page's canvas (web/browser.hpp), opening
+// the scene its link asks for (web/state_link.hpp), or the default scene with a message in
+// the page when the link is bad.
+#include <emscripten.h>
+
+#include <string>
+
+#include "state/presets.hpp"
+#include "state/state_json.hpp"
+#include "text/printable.hpp"
+#include "web/browser.hpp"
+#include "web/state_link.hpp"
+#include "window/app.hpp"
+
+namespace {
+
+// The app lives as long as the page: the browser calls its frames after main returns.
+gimbal::window::WindowApp* app = nullptr;
+
+}  // namespace
+
+// The page passes a state file chosen in its file picker.
+extern "C" EMSCRIPTEN_KEEPALIVE void gimbal_lab_load_state(const char* name, const char* text) {
+  if (app) app->loadStateText(gimbal::printable(name), text);
+}
+
+int main() {
+  using namespace gimbal;
+  window::WindowOptions options;
+  try {
+    if (auto linked = web::stateFromFragment(web::pageFragment(), options.state)) {
+      options.state = *linked;
+    }
+  } catch (const std::exception& e) {  // StateError, PresetError
+    web::pageMessage("This link's scene could not be opened (" + printable(e.what()) +
+                     "); showing the default scene.");
+  }
+  app = new window::WindowApp(options);
+  return app->run();
+}

@@ -1,0 +1,33 @@
+# The browser build (make web): the same core, labs, scenes, panels and renderer as the
+# desktop window, compiled by Debian's Emscripten for WebGL2 (docs/web.md). Emscripten's
+# toolchain looks only in its own sysroot, so the header-only libraries come from Debian's
+# include folders by path, and Dear ImGui from its Debian source package (IMGUI_SOURCE_DIR,
+# which `make web` fetches with apt-get source).
+set(IMGUI_SOURCE_DIR "" CACHE PATH "Dear ImGui 1.86 sources (Debian's source package imgui)")
+if(NOT EXISTS ${IMGUI_SOURCE_DIR}/imgui.cpp)
+  message(FATAL_ERROR "IMGUI_SOURCE_DIR (${IMGUI_SOURCE_DIR}) has no imgui.cpp; `make web` fetches it")
+endif()
+
+# -fexceptions: the state file and the labs report bad input as exceptions.
+add_compile_options(-fexceptions)
+add_link_options(-fexceptions)
+
+add_library(Eigen3::Eigen INTERFACE IMPORTED)
+target_include_directories(Eigen3::Eigen SYSTEM INTERFACE /usr/include/eigen3)
+# nlohmann/json.hpp sits in /usr/include, which must not be on an Emscripten include path
+# (its libc headers are not Emscripten's): a folder holding only a link to it stands in.
+set(WEB_INCLUDE_LINKS ${CMAKE_BINARY_DIR}/include-links)
+file(MAKE_DIRECTORY ${WEB_INCLUDE_LINKS})
+file(CREATE_LINK /usr/include/nlohmann ${WEB_INCLUDE_LINKS}/nlohmann SYMBOLIC)
+add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${WEB_INCLUDE_LINKS})
+
+# ImGui's core and its GLFW and OpenGL3 backends, which know Emscripten's GLFW and WebGL2.
+add_library(gimbal_imgui STATIC
+  ${IMGUI_SOURCE_DIR}/imgui.cpp
+  ${IMGUI_SOURCE_DIR}/imgui_draw.cpp
+  ${IMGUI_SOURCE_DIR}/imgui_tables.cpp
+  ${IMGUI_SOURCE_DIR}/imgui_widgets.cpp
+  ${IMGUI_SOURCE_DIR}/backends/imgui_impl_glfw.cpp
+  ${IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(gimbal_imgui SYSTEM PUBLIC ${IMGUI_SOURCE_DIR})
