@@ -1,6 +1,7 @@
 # Gimbal Lab: the two commands of the README, and the steps they are made of.
 #   make run   installs what is missing, builds, and starts the app
-#   make test  installs what is missing, builds, and runs every test
+#   make test  installs what is missing, builds, and runs every test (the browser's too)
+#   make web   builds the browser's page into build-web/site/; make web-serve serves it
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
@@ -9,18 +10,21 @@ JOBS ?= $(shell nproc)
 # `make sanitize` uses gcc's own libasan and libubsan, which build-essential brings.
 # python3-scipy, nodejs and npm are the peers of tests/peers (the conventions Rosetta stone
 # checked by scipy and three.js); three.js itself is npm's, pinned in tests/peers/three.
+# emscripten builds the browser's page (make web) and chromium runs its tests (tests/web,
+# driven by puppeteer-core from npm, pinned there).
 PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
   libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev python3-glad fonts-dejavu-core \
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
-  clang-14 libclang-rt-14-dev python3-scipy
+  clang-14 libclang-rt-14-dev python3-scipy emscripten chromium
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)
 THREE_DIR := tests/peers/three
+WEB_TESTS_DIR := tests/web
 
-.PHONY: deps debian-deps build test sanitize fuzz soak run bench screenshots format clean
+.PHONY: deps debian-deps build test sanitize fuzz soak run bench screenshots format clean web web-serve
 
-deps: debian-deps $(THREE_DIR)/node_modules/.package-lock.json
+deps: debian-deps $(THREE_DIR)/node_modules/.package-lock.json $(WEB_TESTS_DIR)/node_modules/.package-lock.json
 
 debian-deps:
 	@installed=" $$(dpkg-query -W -f='$${db:Status-Status}:$${Package} ' $(PACKAGES) $(NODE_PACKAGES) 2>/dev/null) "; \
@@ -42,14 +46,35 @@ debian-deps:
 $(THREE_DIR)/node_modules/.package-lock.json: $(THREE_DIR)/package-lock.json | debian-deps
 	cd $(THREE_DIR) && npm ci --no-audit --no-fund
 
+# puppeteer-core only drives Debian's chromium: it downloads no browser of its own.
+$(WEB_TESTS_DIR)/node_modules/.package-lock.json: $(WEB_TESTS_DIR)/package-lock.json | debian-deps
+	cd $(WEB_TESTS_DIR) && npm ci --no-audit --no-fund
+
 $(BUILD_DIR)/CMakeCache.txt:
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-test: deps build
+test: deps build web
 	cd $(BUILD_DIR) && ctest --output-on-failure
+
+# The browser's page, built by Debian's Emscripten from the same sources (docs/web.md):
+# everything lands in build-web/site/, which any static file server can host. Emscripten's
+# optimiser needs Debian's node-acorn, which is found through NODE_PATH.
+WEB_DIR ?= build-web
+WEB_PORT ?= 8080
+EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
+web: debian-deps
+	app/web/fetch_imgui_source.sh $(WEB_DIR)
+	@test -f $(WEB_DIR)/CMakeCache.txt || $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR) \
+	  -DCMAKE_BUILD_TYPE=Release -DIMGUI_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)/imgui-1.86
+	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR) -j$(JOBS)
+	@echo "make web: the page is in $(WEB_DIR)/site/; make web-serve serves it"
+
+web-serve: web
+	@echo "make web-serve: open http://127.0.0.1:$(WEB_PORT)/ (Ctrl+C stops)"
+	cd $(WEB_DIR)/site && python3 -m http.server --bind 127.0.0.1 $(WEB_PORT)
 
 # The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer, in its own
 # build directory. Any report fails the test that caused it (halt_on_error; UBSan does not
@@ -68,7 +93,7 @@ sanitize: deps
 	  -DCMAKE_C_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_DIR) -j$(JOBS)
-	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -LE x11
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -LE "x11|web"
 	cc -shared -fPIC -o $(SANITIZE_DIR)/keep_modules.so tests/sanitize/keep_modules.c
 	cd $(SANITIZE_DIR) && rm -rf window-smoke && mkdir window-smoke && \
 	  $(SANITIZE_ENV) XDG_CONFIG_HOME=$$PWD/window-smoke xvfb-run -a -s "-screen 0 1280x720x24" \
@@ -138,4 +163,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR) $(WEB_DIR)

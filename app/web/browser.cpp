@@ -38,6 +38,17 @@ EM_JS(void, js_choose_state_file, (), { gimbalLabPage.chooseStateFile(); });
 
 EM_JS(void, js_page_message, (const char* text), { gimbalLabPage.message(UTF8ToString(text)); });
 
+EM_JS(void, js_publish_widget_rects, (const char* lines), {
+  const widgets = {};
+  for (const line of UTF8ToString(lines).split("\n")) {
+    const words = line.split(" ");
+    if (words.length < 5) continue;
+    const [x, y, width, height] = words.slice(-4).map(Number);
+    widgets[words.slice(0, -4).join(" ")] = {x: x, y: y, width: width, height: height};
+  }
+  gimbalLab.widgets = widgets;
+});
+
 EM_JS(void, js_frame_drawn, (), { gimbalLab.frames += 1; });
 // clang-format on
 
@@ -63,6 +74,8 @@ void shareLink(const std::string& fragment) { js_share_link(fragment.c_str()); }
 void chooseStateFile() { js_choose_state_file(); }
 
 void pageMessage(const std::string& text) { js_page_message(text.c_str()); }
+
+void publishWidgetRects(const std::string& lines) { js_publish_widget_rects(lines.c_str()); }
 
 void frameDrawn() { js_frame_drawn(); }
 

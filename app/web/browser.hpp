@@ -23,6 +23,9 @@ void chooseStateFile();
 // A line in the page's message box, over the canvas: the app's notices are in the scene, but
 // a message about the link itself must be readable by a test too.
 void pageMessage(const std::string& text);
+// The panels' widget rectangles, "name x y width height" a line (window coordinates, which
+// are canvas pixels), as gimbalLab.widgets: the page's tests find the controls by them.
+void publishWidgetRects(const std::string& lines);
 // Called after each drawn frame: gimbalLab.frames counts them, so a test waits for drawing.
 void frameDrawn();
 

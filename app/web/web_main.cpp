@@ -3,6 +3,7 @@
 // the page when the link is bad.
 #include <emscripten.h>
 
+#include <cstring>
 #include <string>
 
 #include "state/presets.hpp"
@@ -22,6 +23,11 @@ gimbal::window::WindowApp* app = nullptr;
 // The page passes a state file chosen in its file picker.
 extern "C" EMSCRIPTEN_KEEPALIVE void gimbal_lab_load_state(const char* name, const char* text) {
   if (app) app->loadStateText(gimbal::printable(name), text);
+}
+
+// The state as its JSON (a state file's text), for the page's tests; the caller frees it.
+extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_state_json() {
+  return app ? strdup(gimbal::stateToJson(app->state()).c_str()) : nullptr;
 }
 
 int main() {

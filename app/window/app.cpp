@@ -98,7 +98,11 @@ bool WindowApp::setUp(std::string& error) {
   highContrast_ = layout_.highContrast;
   showLessons_ = layout_.lessonsOpen;
   sidebarRight_ = layout_.sidebarRight;
+#ifdef __EMSCRIPTEN__
+  widgetRectsPath_ = "gimbalLab.widgets";  // the page's, for its tests (writeWidgetRects)
+#else
   if (const char* rects = std::getenv("GIMBAL_LAB_WIDGET_RECTS")) widgetRectsPath_ = rects;
+#endif
 
   window_ = platform::createWindow(width, height, kTitle, error);
   if (!window_) return false;
@@ -348,12 +352,17 @@ void WindowApp::writeWidgetRects() {
     out << name << ' ' << r.x << ' ' << r.y << ' ' << r.z << ' ' << r.w << '\n';
   }
   if (out.str() == writtenRects_) return;
+#ifdef __EMSCRIPTEN__
+  web::publishWidgetRects(out.str());
+  writtenRects_ = out.str();
+#else
   try {
     writeFileAtomically(widgetRectsPath_, out.str());
     writtenRects_ = out.str();
   } catch (const FileError& e) {
     std::cerr << "gimbal-lab: " << printable(e.what()) << '\n';
   }
+#endif
 }
 
 // ---- the loop -------------------------------------------------------------------------

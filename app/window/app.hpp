@@ -36,6 +36,7 @@ class WindowApp {
   void wake() { pendingFrames_ = kFramesAfterEvent; }
   // A state file's text, chosen in the browser's file picker (`name` is the file's).
   void loadStateText(const std::string& name, const std::string& text);
+  const AppState& state() const { return state_; }
   void rebuildOverlay() { rebuildOverlay_ = true; }
 
  private:
@@ -151,7 +152,8 @@ class WindowApp {
   float overlayContentScale_ = 0.0f;  // the content scale the overlay's fonts were made for
   bool screenshotRequested_ = false;
 
-  std::string widgetRectsPath_;  // GIMBAL_LAB_WIDGET_RECTS: for tests that click controls
+  // GIMBAL_LAB_WIDGET_RECTS, or in the browser the page: for tests that click controls.
+  std::string widgetRectsPath_;
   ui::WidgetRects widgetRects_;
   std::string writtenRects_;  // the file's text, to write only on change
 };
