@@ -14,6 +14,8 @@ EM_JS(char*, js_page_fragment, (), {
   }
 });
 
+EM_JS(int, js_coarse_pointer, (), { return matchMedia("(pointer: coarse)").matches ? 1 : 0; });
+
 EM_JS(void, js_download, (const char* name, const void* data, int size, const char* type), {
   const bytes = HEAPU8.slice(data, data + size);
   gimbalLabPage.download(UTF8ToString(name), new Blob([bytes], {type: UTF8ToString(type)}));
@@ -60,6 +62,8 @@ std::string pageFragment() {
   std::free(text);
   return fragment;
 }
+
+bool coarsePointer() { return js_coarse_pointer() != 0; }
 
 void downloadText(const std::string& name, const std::string& text) {
   js_download(name.c_str(), text.data(), static_cast<int>(text.size()), "application/json");

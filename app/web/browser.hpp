@@ -10,6 +10,8 @@ namespace gimbal::web {
 
 // The URL's fragment (after '#'), as the page was opened.
 std::string pageFragment();
+// Whether the main pointer is a finger (a tablet, a phone): the controls are made larger.
+bool coarsePointer();
 // Offers `text` as a download named `name`.
 void downloadText(const std::string& name, const std::string& text);
 // Offers the image as a PNG download named `name` (the browser encodes it).

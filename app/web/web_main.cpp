@@ -15,6 +15,8 @@
 
 namespace {
 
+constexpr float kTouchFontScale = 1.5f;
+
 // The app lives as long as the page: the browser calls its frames after main returns.
 gimbal::window::WindowApp* app = nullptr;
 
@@ -41,6 +43,8 @@ int main() {
     web::pageMessage("This link's scene could not be opened (" + printable(e.what()) +
                      "); showing the default scene.");
   }
+  // A finger needs about 9 mm: sliders and buttons half as large again as for a mouse.
+  if (web::coarsePointer()) options.fontScale = kTouchFontScale;
   app = new window::WindowApp(options);
   return app->run();
 }
