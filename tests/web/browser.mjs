@@ -1,0 +1,161 @@
+// Debian's Chromium (never a downloaded one) driven through puppeteer-core, and what the
+// tests need of a Gimbal Lab page: wait until it has drawn and gone idle, dismiss the
+// first-start hint, take a screenshot as pixels, read the page's test contract
+// (window.gimbalLab: frames, widgets, state(), link; see build-web/site/index.html).
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import puppeteer from "puppeteer-core";
+
+import {decodePng} from "./images.mjs";
+
+const CHROMIUM = "/usr/bin/chromium";
+
+// The golden images' size (gimbal-lab snapshot's default) and scale: canvas pixels =
+// CSS pixels, so widget rects and mouse coordinates are the same numbers.
+const VIEWPORT = {width: 1280, height: 720, deviceScaleFactor: 1};
+
+// No GPU here: WebGL2 through SwiftShader (ANGLE's software Vulkan). puppeteer adds
+// --headless=new and its automation defaults (among them --force-color-profile=srgb, so
+// the screenshot's bytes are the canvas's bytes).
+const FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+               "--no-first-run", "--disable-background-networking",
+               "--disable-component-update", "--disable-sync"];
+
+// The app draws a few frames after each event and then none while idle: it has settled
+// once its frame count has not moved for this long.
+const QUIET_MS = 500;
+const LOAD_TIMEOUT_MS = 60000;  // SwiftShader compiling the shaders on a busy 2-core box
+
+export async function launchBrowser() {
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "gimbal-lab-chromium-"));
+  const removeProfile = () => fs.rmSync(userDataDir, {recursive: true, force: true});
+  let browser;
+  try {
+    browser = await puppeteer.launch({executablePath: CHROMIUM, headless: true, args: FLAGS,
+                                      userDataDir, defaultViewport: VIEWPORT});
+  } catch (error) {
+    removeProfile();
+    throw error;
+  }
+  // A test killed mid-run (Ctrl+C, CTest's timeout) still leaves no profile behind;
+  // puppeteer itself kills the browser on those signals.
+  process.once("exit", removeProfile);
+  return {
+    browser,
+    async close() {
+      await browser.close().catch(() => browser.process()?.kill("SIGKILL"));
+      removeProfile();
+    },
+  };
+}
+
+// A new tab at `url`, with the page's errors collected (page.problems) so that a test can
+// tell a broken page from a failed check. Resolves once the app has drawn its first frame.
+// `onNewDocument` is a function to run in the page before its own scripts.
+export async function openPage(browser, url, {onNewDocument} = {}) {
+  const page = await browser.newPage();
+  if (onNewDocument) await page.evaluateOnNewDocument(onNewDocument);
+  await page.setViewport(VIEWPORT);
+  page.problems = [];
+  // An uncaught exception (Emscripten's abort among them) or a file that did not load:
+  // the app will never draw, no need to wait for it.
+  const fatal = (problem) => {
+    page.problems.push(problem);
+    page.broken = true;
+  };
+  // The site has no favicon: the browser's own request for one fails, and says so on the
+  // console. That is no problem of the page's.
+  const favicon = (url) => url?.endsWith("/favicon.ico");
+  page.on("pageerror", (error) => fatal(`page error: ${error.message}`));
+  page.on("console", (message) => {
+    if (message.type() === "error" && !favicon(message.location()?.url)) {
+      page.problems.push(`console error: ${message.text()}`);
+    }
+  });
+  page.on("requestfailed", (request) => fatal(
+      `request failed: ${request.url()} (${request.failure()?.errorText})`));
+  page.on("response", (response) => {
+    if (response.status() >= 400 && !favicon(response.url())) {
+      fatal(`HTTP ${response.status()}: ${response.url()}`);
+    }
+  });
+  await page.goto(url, {waitUntil: "load"});
+  await waitForFirstFrame(page);
+  return page;
+}
+
+async function waitForFirstFrame(page) {
+  const end = Date.now() + LOAD_TIMEOUT_MS;
+  while (!(await page.evaluate(() => window.gimbalLab?.frames >= 1))) {
+    if (page.broken) throw new Error(`the page broke: ${page.problems.join("; ")}`);
+    if (Date.now() > end) {
+      throw new Error(`no frame drawn within ${LOAD_TIMEOUT_MS / 1000} s` +
+                      (page.problems.length ? ` (${page.problems.join("; ")})` : ""));
+    }
+    await sleep(50);
+  }
+}
+
+const frames = (page) => page.evaluate(() => window.gimbalLab.frames);
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+// Waits until the frame count has stood still for QUIET_MS; returns the count.
+export async function settle(page, timeoutMs = 30000) {
+  const end = Date.now() + timeoutMs;
+  let count = await frames(page), since = Date.now();
+  while (Date.now() - since < QUIET_MS) {
+    if (Date.now() > end) throw new Error(`the page kept drawing for ${timeoutMs / 1000} s`);
+    await sleep(50);
+    const now = await frames(page);
+    if (now !== count) [count, since] = [now, Date.now()];
+  }
+  return count;
+}
+
+// ImGui sees the mouse as it is when a frame starts: after each mouse event a test waits
+// for two more frames, so that the app sees every step of a drag.
+export async function nextFrames(page, count = 2) {
+  const now = await frames(page);
+  await page.waitForFunction((n) => window.gimbalLab.frames >= n, {timeout: 10000}, now + count);
+}
+
+// The app reads keys from the focused canvas.
+export async function focusCanvas(page) {
+  await page.focus("#canvas");
+}
+
+// Shift has no binding: pressing it removes the first-start hint and nothing else. The app
+// redraws then, so this waits for the frames count to move before it settles again.
+export async function dismissHint(page) {
+  await focusCanvas(page);
+  await pressAndSettle(page, "Shift");
+}
+
+// Presses a key (puppeteer's names: "Shift", "3", ...; `modifier` held around it), waits
+// for the app to draw at least one new frame, then to settle.
+export async function pressAndSettle(page, key, modifier) {
+  const before = await settle(page);
+  if (modifier) await page.keyboard.down(modifier);
+  await page.keyboard.press(key);
+  if (modifier) await page.keyboard.up(modifier);
+  await page.waitForFunction((n) => window.gimbalLab.frames > n, {timeout: 10000}, before);
+  await settle(page);
+}
+
+// A page opened at `fragment` ("preset=gunner-80"), drawn, idle and without the hint:
+// what `gimbal-lab snapshot` draws.
+export async function openScene(browser, siteUrl, fragment) {
+  const page = await openPage(browser, `${siteUrl}index.html#${fragment}`);
+  await settle(page);
+  await dismissHint(page);
+  return page;
+}
+
+// The page as pixels: {width, height, data} (RGBA).
+export async function screenshot(page) {
+  return decodePng(Buffer.from(await page.screenshot({type: "png"})));
+}
+
+export const pageState = (page) => page.evaluate(() => window.gimbalLab.state());
+export const pageWidgets = (page) => page.evaluate(() => window.gimbalLab.widgets);
