@@ -309,12 +309,18 @@ void Renderer::drawMesh(const scene::MeshInstance& instance) {
     return;
   }
   // Only the front faces, blended as the line ribbons are; without writing depth, so that a
-  // ghost does not hide what lies behind it.
+  // ghost does not hide what lies behind it. Pushed back by a depth step: a ghost face in
+  // the plane of an opaque one (the desired attitude on the spacecraft when they differ only
+  // about z, or slerp's body on the Euler path's where they agree) is then hidden behind
+  // it, not drawn in stripes that depend on the rasterizer's rounding.
   enableBlending();
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glDepthMask(GL_FALSE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
   glDrawElements(GL_TRIANGLES, gpu.indexCount, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);

@@ -51,6 +51,10 @@ EM_JS(void, js_publish_widget_rects, (const char* lines), {
   gimbalLab.widgets = widgets;
 });
 
+EM_JS(void, js_publish_status, (const char* message), {
+  gimbalLab.status = UTF8ToString(message);
+});
+
 EM_JS(void, js_frame_drawn, (), { gimbalLab.frames += 1; });
 // clang-format on
 
@@ -80,6 +84,8 @@ void chooseStateFile() { js_choose_state_file(); }
 void pageMessage(const std::string& text) { js_page_message(text.c_str()); }
 
 void publishWidgetRects(const std::string& lines) { js_publish_widget_rects(lines.c_str()); }
+
+void publishStatus(const std::string& message) { js_publish_status(message.c_str()); }
 
 void frameDrawn() { js_frame_drawn(); }
 

@@ -28,6 +28,8 @@ void pageMessage(const std::string& text);
 // The panels' widget rectangles, "name x y width height" a line (window coordinates, which
 // are canvas pixels), as gimbalLab.widgets: the page's tests find the controls by them.
 void publishWidgetRects(const std::string& lines);
+// The app's last message (shown in the scene for a few seconds), as gimbalLab.status.
+void publishStatus(const std::string& message);
 // Called after each drawn frame: gimbalLab.frames counts them, so a test waits for drawing.
 void frameDrawn();
 

@@ -61,7 +61,8 @@ std::optional<std::string> decodeBase64Url(const std::string& text) {
 }
 
 std::string stateFragment(const AppState& state) {
-  return kStateKey + encodeBase64Url(stateToJson(state));
+  // Without the state file's indentation the link is about a third shorter.
+  return kStateKey + encodeBase64Url(json_fields::Json::parse(stateToJson(state)).dump());
 }
 
 std::optional<AppState> stateFromFragment(const std::string& fragment, const AppState& base) {

@@ -322,6 +322,9 @@ void WindowApp::status(const std::string& message) {
   toast_ = line;
   toastUntil_ = glfwGetTime() + kToastSeconds;
   wake();
+#ifdef __EMSCRIPTEN__
+  web::publishStatus(line);
+#endif
 }
 
 }  // namespace gimbal::window
