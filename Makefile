@@ -83,6 +83,7 @@ web-serve: web
 # build, and Mesa's GLX modules, unloaded by glfwTerminate, show as leaks from "<unknown
 # module>" (tests/sanitize/keep_modules.c). Instead the sanitized window renders frames and a
 # screenshot under Xvfb with those modules kept mapped.
+# The web tests do not run here either: they test the page Emscripten built, not this build.
 SANITIZE_DIR ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \

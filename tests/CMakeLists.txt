@@ -1,7 +1,8 @@
 # Tests, labelled by what they need, so that `ctest -L cpu` runs without GL or a display:
 #   cpu  plain code and the CLI without rendering;
 #   gl   a headless GL context (OSMesa or EGL, llvmpipe);
-#   x11  an X server (each such test starts Xvfb through xvfb-run).
+#   x11  an X server (each such test starts Xvfb through xvfb-run);
+#   web  the browser's page (make web) in headless Chromium.
 include(GoogleTest)
 
 # gimbal_gtest(<target> <label> SOURCES ... LIBS ...): a GoogleTest executable whose tests
@@ -26,3 +27,4 @@ add_subdirectory(render)
 add_subdirectory(scene)
 add_subdirectory(window)
 add_subdirectory(hostile)
+add_subdirectory(web)

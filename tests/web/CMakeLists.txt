@@ -1,0 +1,13 @@
+# The browser's page (make web builds it into build-web/site/) in Debian's headless Chromium,
+# driven by puppeteer-core (tests/web/README.md). Each group of run.mjs is its own test,
+# labelled web; make test builds the page before it runs them.
+find_program(NODE_EXECUTABLE node REQUIRED)
+find_program(CHROMIUM_EXECUTABLE chromium REQUIRED)
+set(GIMBAL_WEB_SITE ${PROJECT_SOURCE_DIR}/build-web/site CACHE PATH "The page `make web` builds")
+set(WEB_TEST_OUT ${PROJECT_BINARY_DIR}/web-test-out)  # actual and diff images of failures
+foreach(group timing goldens input link corrupt)
+  add_test(NAME web.${group}
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.mjs --site ${GIMBAL_WEB_SITE}
+                   --goldens ${PROJECT_SOURCE_DIR}/screenshots --out ${WEB_TEST_OUT} --only ${group})
+  set_tests_properties(web.${group} PROPERTIES LABELS web TIMEOUT 300)
+endforeach()
