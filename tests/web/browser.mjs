@@ -1,7 +1,8 @@
 // Debian's Chromium (never a downloaded one) driven through puppeteer-core, and what the
-// tests need of a Gimbal Lab page: wait until it has drawn and gone idle, dismiss the
-// first-start hint, take a screenshot as pixels, read the page's test contract
-// (window.gimbalLab: frames, widgets, state(), link; see build-web/site/index.html).
+// tests need of a Gimbal Lab page: wait until it has drawn and gone idle, send input and
+// wait for the frames that show it, dismiss the first-start hint, take a screenshot as
+// pixels, read the page's test contract (window.gimbalLab: frames, widgets, state(), link,
+// status; see build-web/site/index.html).
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -13,7 +14,7 @@ const CHROMIUM = "/usr/bin/chromium";
 
 // The golden images' size (gimbal-lab snapshot's default) and scale: canvas pixels =
 // CSS pixels, so widget rects and mouse coordinates are the same numbers.
-const VIEWPORT = {width: 1280, height: 720, deviceScaleFactor: 1};
+export const VIEWPORT = {width: 1280, height: 720, deviceScaleFactor: 1};
 
 // No GPU here: WebGL2 through SwiftShader (ANGLE's software Vulkan). puppeteer adds
 // --headless=new and its automation defaults (among them --force-color-profile=srgb, so
@@ -27,13 +28,15 @@ const FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swift
 const QUIET_MS = 500;
 const LOAD_TIMEOUT_MS = 60000;  // SwiftShader compiling the shaders on a busy 2-core box
 
-export async function launchBrowser() {
+// `extraFlags` go after FLAGS (the nowebgl group's --disable-3d-apis).
+export async function launchBrowser(extraFlags = []) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "gimbal-lab-chromium-"));
   const removeProfile = () => fs.rmSync(userDataDir, {recursive: true, force: true});
   let browser;
   try {
-    browser = await puppeteer.launch({executablePath: CHROMIUM, headless: true, args: FLAGS,
-                                      userDataDir, defaultViewport: VIEWPORT});
+    browser = await puppeteer.launch({executablePath: CHROMIUM, headless: true,
+                                      args: [...FLAGS, ...extraFlags], userDataDir,
+                                      defaultViewport: VIEWPORT});
   } catch (error) {
     removeProfile();
     throw error;
@@ -50,13 +53,24 @@ export async function launchBrowser() {
   };
 }
 
-// A new tab at `url`, with the page's errors collected (page.problems) so that a test can
-// tell a broken page from a failed check. Resolves once the app has drawn its first frame.
-// `onNewDocument` is a function to run in the page before its own scripts.
-export async function openPage(browser, url, {onNewDocument} = {}) {
+// Runs in the page before its scripts: notes the app's frame count when an input event
+// reaches the page, before the app's own listeners see it (for sendInput).
+function noteInputFrames() {
+  for (const type of ["keydown", "mousedown", "mousemove", "mouseup", "wheel", "touchstart",
+                      "touchmove", "touchend"]) {
+    window.addEventListener(type, () => { window.inputAtFrame = window.gimbalLab.frames; },
+                            {capture: true, passive: true});
+  }
+}
+
+// A new tab at `url`, loaded, with the page's errors collected (page.problems) so that a
+// test can tell a broken page from a failed check. `onNewDocument` is a function to run in
+// the page before its own scripts; `viewport` is puppeteer's (default VIEWPORT).
+export async function loadPage(browser, url, {onNewDocument, viewport = VIEWPORT} = {}) {
   const page = await browser.newPage();
+  await page.evaluateOnNewDocument(noteInputFrames);
   if (onNewDocument) await page.evaluateOnNewDocument(onNewDocument);
-  await page.setViewport(VIEWPORT);
+  await page.setViewport(viewport);
   page.problems = [];
   // An uncaught exception (Emscripten's abort among them) or a file that did not load:
   // the app will never draw, no need to wait for it.
@@ -64,23 +78,22 @@ export async function openPage(browser, url, {onNewDocument} = {}) {
     page.problems.push(problem);
     page.broken = true;
   };
-  // The site has no favicon: the browser's own request for one fails, and says so on the
-  // console. That is no problem of the page's.
-  const favicon = (url) => url?.endsWith("/favicon.ico");
   page.on("pageerror", (error) => fatal(`page error: ${error.message}`));
   page.on("console", (message) => {
-    if (message.type() === "error" && !favicon(message.location()?.url)) {
-      page.problems.push(`console error: ${message.text()}`);
-    }
+    if (message.type() === "error") page.problems.push(`console error: ${message.text()}`);
   });
   page.on("requestfailed", (request) => fatal(
       `request failed: ${request.url()} (${request.failure()?.errorText})`));
   page.on("response", (response) => {
-    if (response.status() >= 400 && !favicon(response.url())) {
-      fatal(`HTTP ${response.status()}: ${response.url()}`);
-    }
+    if (response.status() >= 400) fatal(`HTTP ${response.status()}: ${response.url()}`);
   });
   await page.goto(url, {waitUntil: "load"});
+  return page;
+}
+
+// loadPage, resolved once the app has drawn its first frame.
+export async function openPage(browser, url, options) {
+  const page = await loadPage(browser, url, options);
   await waitForFirstFrame(page);
   return page;
 }
@@ -113,11 +126,17 @@ export async function settle(page, timeoutMs = 30000) {
   return count;
 }
 
-// ImGui sees the mouse as it is when a frame starts: after each mouse event a test waits
-// for two more frames, so that the app sees every step of a drag.
-export async function nextFrames(page, count = 2) {
-  const now = await frames(page);
-  await page.waitForFunction((n) => window.gimbalLab.frames >= n, {timeout: 10000}, now + count);
+// ImGui sees the mouse as it is when a frame starts: after each mouse or touch event a test
+// waits for two more frames, so that the app sees every step of a drag. They are counted
+// from the frame count at the event, in the page: the app draws three frames after an event,
+// and on a busy machine they can all be drawn before a count read afterwards, which would
+// then wait for frames that never come. `send` sends the event(s): () => page.mouse.down().
+export async function sendInput(page, send, count = 2) {
+  await page.evaluate(() => { window.inputAtFrame = undefined; });
+  await send();
+  await page.waitForFunction((n) => window.inputAtFrame !== undefined &&
+                                    window.gimbalLab.frames >= window.inputAtFrame + n,
+                              {timeout: 10000}, count);
 }
 
 // The app reads keys from the focused canvas.

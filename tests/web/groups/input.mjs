@@ -3,7 +3,7 @@
 // the key that snaps the elevation to 90° gives the gunner-90 golden.
 import path from "node:path";
 
-import {nextFrames, openScene, pageState, pageWidgets, pressAndSettle, screenshot,
+import {openScene, pageState, pageWidgets, pressAndSettle, screenshot, sendInput,
         settle} from "../browser.mjs";
 import {judge} from "../golden.mjs";
 import {jsonDifference} from "../json.mjs";
@@ -44,16 +44,12 @@ async function dragElevationToItsEnd(page) {
   // then past its right end (where it clamps at 90°), release, and leave the panel.
   const y = r.y + r.height / 2;
   const x0 = r.x + r.width * (25 + 90) / 180;
-  await page.mouse.move(x0, y);
-  await nextFrames(page);
-  await page.mouse.down();
-  await nextFrames(page);
+  await sendInput(page, () => page.mouse.move(x0, y));
+  await sendInput(page, () => page.mouse.down());
   for (const x of [x0 + 30, r.x + r.width + 40]) {
-    await page.mouse.move(x, y, {steps: 5});
-    await nextFrames(page);
+    await sendInput(page, () => page.mouse.move(x, y, {steps: 5}));
   }
-  await page.mouse.up();
-  await nextFrames(page);
+  await sendInput(page, () => page.mouse.up());
   await page.mouse.move(1279, 719);
   await settle(page);
 }

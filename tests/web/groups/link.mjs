@@ -1,7 +1,7 @@
 // "copy link" (Ctrl+L) makes a link that opens the same scene: the state of a page opened
 // at the link equals the state it was made from (numbers within 1e-9).
 import {jsonDifference} from "../json.mjs";
-import {focusCanvas, nextFrames, openPage, openScene, pageState, pageWidgets, pressAndSettle,
+import {focusCanvas, openPage, openScene, pageState, pageWidgets, pressAndSettle, sendInput,
         settle} from "../browser.mjs";
 
 export default async function link({browser, siteUrl, check, log}) {
@@ -12,14 +12,10 @@ export default async function link({browser, siteUrl, check, log}) {
   const r = (await pageWidgets(page)).azimuth;
   if (!r) throw new Error("the gunner panel published no 'azimuth' widget");
   const y = r.y + r.height / 2;
-  await page.mouse.move(r.x + r.width * 0.9, y);
-  await nextFrames(page);
-  await page.mouse.down();
-  await nextFrames(page);
-  await page.mouse.move(r.x + r.width * 0.37, y, {steps: 8});
-  await nextFrames(page);
-  await page.mouse.up();
-  await nextFrames(page);
+  await sendInput(page, () => page.mouse.move(r.x + r.width * 0.9, y));
+  await sendInput(page, () => page.mouse.down());
+  await sendInput(page, () => page.mouse.move(r.x + r.width * 0.37, y, {steps: 8}));
+  await sendInput(page, () => page.mouse.up());
   await page.mouse.move(1279, 719);
   await settle(page);
   await focusCanvas(page);

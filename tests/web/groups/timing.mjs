@@ -38,8 +38,8 @@ export default async function timing({browser, siteUrl, site, check, log}) {
   check(page.problems.length === 0, page.problems.join("; "));
   await page.close();
 
-  // The script is asked for late: index.html first checks that WebGL2 exists by making a
-  // context, which starts SwiftShader.
+  // index.html preloads its three files: they are asked for together, while the page checks
+  // that WebGL2 exists by making a context (which starts SwiftShader), not after it.
   log(`first frame ${measured.firstFrameMs.toFixed(0)} ms after navigation start ` +
       "(Chromium 156, SwiftShader, no cache)");
   const siteFiles = new Set(fs.readdirSync(site));
@@ -61,7 +61,8 @@ export default async function timing({browser, siteUrl, site, check, log}) {
     log(row.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]) : cell.padStart(widths[c])))
            .join("  "));
   }
-  // What else the browser asked for (its favicon), and files of the site it did not fetch.
+  // What else the browser asked for (nothing: the page names its icon, so there is no
+  // favicon.ico request), and files of the site it did not fetch.
   const fetched = new Set(measured.files.map((file) => file.name));
   for (const name of fetched) {
     if (!siteFiles.has(name)) log(`also asked for: ${name} (not in the site)`);
