@@ -37,13 +37,13 @@ export default async function goldens({browser, siteUrl, goldens, out, check, lo
     check(page.problems.length === 0, `${name}: ${page.problems.join("; ")}`);
     await page.close();
 
-    const verdict = judge(actual, golden(name), name, height);
+    const verdict = judge(actual, golden(name), height);
     log(`${name}: ${verdict.summary}`);
     check(verdict.pass, () => `${name} does not match its golden: ${verdict.summary}; ` +
                               writeEvidence(out, name, actual, verdict.result.diff));
     if (names.length > 1) {
       const other = names[(index + names.length - 1) % names.length];
-      const wrong = judge(actual, golden(other), other, height);
+      const wrong = judge(actual, golden(other), height);
       check(!wrong.pixelsPass, `the tolerance accepts ${name}'s page as the ${other} golden ` +
                                `(${wrong.summary}): it would not catch a wrong scene`);
     }

@@ -120,7 +120,7 @@ export default async function input({browser, siteUrl, goldens, out, check, log}
     const elevation = (await pageState(page)).gunner.elevation;
     check(elevation === 90, `${what}: the elevation is ${elevation}°, not 90°`);
     const shot = await screenshot(page);
-    const verdict = judge(shot, readPng(path.join(goldens, "gunner-90.png")), "gunner-90",
+    const verdict = judge(shot, readPng(path.join(goldens, "gunner-90.png")),
                           await rowHeight(page), region);
     log(`${what}: elevation ${elevation}°; ${region ? "panel " : ""}against gunner-90: ` +
         verdict.summary);
