@@ -10,6 +10,7 @@ import {parseArgs} from "node:util";
 
 import {launchBrowser} from "./browser.mjs";
 import corrupt from "./groups/corrupt.mjs";
+import files from "./groups/files.mjs";
 import goldens from "./groups/goldens.mjs";
 import input from "./groups/input.mjs";
 import link from "./groups/link.mjs";
@@ -17,7 +18,7 @@ import timing from "./groups/timing.mjs";
 import {startServer} from "./server.mjs";
 
 // timing first: its page is then the fresh browser's first, as a first visit would be.
-const GROUPS = {timing, goldens, input, link, corrupt};
+const GROUPS = {timing, goldens, input, link, corrupt, files};
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
               `[--only ${Object.keys(GROUPS).join("|")}]`;
 
