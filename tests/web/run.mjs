@@ -10,6 +10,7 @@ import {parseArgs} from "node:util";
 
 import {launchBrowser} from "./browser.mjs";
 import corrupt from "./groups/corrupt.mjs";
+import dpr from "./groups/dpr.mjs";
 import files from "./groups/files.mjs";
 import goldens from "./groups/goldens.mjs";
 import input from "./groups/input.mjs";
@@ -18,7 +19,7 @@ import timing from "./groups/timing.mjs";
 import {startServer} from "./server.mjs";
 
 // timing first: its page is then the fresh browser's first, as a first visit would be.
-const GROUPS = {timing, goldens, input, link, corrupt, files};
+const GROUPS = {timing, goldens, input, link, corrupt, files, dpr};
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
               `[--only ${Object.keys(GROUPS).join("|")}]`;
 
