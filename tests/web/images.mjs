@@ -80,12 +80,20 @@ const pixelAt = (image, x, y) => {
   return [...image.data.subarray(i, i + 4)];
 };
 
+// Where the panel ends: it spans from the left edge (past its 1-pixel border) to the first
+// pixel along the window's second row that is not the panel's flat background (its right
+// border or scroll bar). Returns that pixel's x.
+export function panelRight(image) {
+  const background = pixelAt(image, 2, 2);
+  let right = 2;
+  while (right < image.width && samePixel(image, right, 2, background)) ++right;
+  return right;
+}
+
 // The web page's one addition to the desktop layout: the "copy link" button, right of
 // "screenshot" in the panel's last row of buttons. It has no widget rect (it is an ImGui
 // button like the others), so this finds it from the images themselves:
-//  - the panel spans from the left edge (past its 1-pixel border) to the first pixel along
-//    the window's second row that is not the panel's flat background (its right border or
-//    scroll bar);
+//  - the panel ends at panelRight(golden);
 //  - the lowest band of rows with anything but the background in it, in the golden, is the
 //    panel's last visible thing. It is the last row of buttons when it is one widget row
 //    tall (`rowHeight`: ImGui's frame height, the height of the page's widget rects) with
@@ -96,10 +104,9 @@ const pixelAt = (image, x, y) => {
 //    (the desktop's row ends at "screenshot"): its bounding box is the button, {rect}.
 //    Nothing there: {rect: null}, for the caller to report.
 export function findCopyLinkButton(page, golden, rowHeight) {
-  const {width, height} = golden;
+  const {height} = golden;
   const background = pixelAt(golden, 2, 2);
-  let right = 2;
-  while (right < width && samePixel(golden, right, 2, background)) ++right;
+  const right = panelRight(golden);
   const content = (image, y) => {
     let last = -1;
     for (let x = 2; x < right; ++x) if (!samePixel(image, x, y, background)) last = x;

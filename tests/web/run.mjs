@@ -17,10 +17,11 @@ import input from "./groups/input.mjs";
 import link from "./groups/link.mjs";
 import nowebgl from "./groups/nowebgl.mjs";
 import timing from "./groups/timing.mjs";
+import touch from "./groups/touch.mjs";
 import {startServer} from "./server.mjs";
 
 // timing first: its page is then the fresh browser's first, as a first visit would be.
-const GROUPS = {timing, goldens, input, link, corrupt, files, dpr, nowebgl};
+const GROUPS = {timing, goldens, input, link, corrupt, files, touch, dpr, nowebgl};
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
               `[--only ${Object.keys(GROUPS).join("|")}]`;
 

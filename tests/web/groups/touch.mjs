@@ -1,0 +1,91 @@
+// Touch, as a phone or tablet gives it: the page (index.html) turns one finger into the left
+// mouse button and two into the right button's drag, their spreading into the wheel. One
+// finger drags the elevation slider and orbits the scene; spreading two fingers zooms in.
+// The fingers go through the DevTools protocol (Input.dispatchTouchEvent) to a page with
+// touch emulated.
+import {VIEWPORT, dismissHint, openPage, pageState, pageWidgets, screenshot, sendInput,
+        settle} from "../browser.mjs";
+import {panelRight} from "../images.mjs";
+import {jsonDifference} from "../json.mjs";
+
+const STEPS = 6;  // touch moves per gesture
+
+const distance = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
+
+// Fingers put down at `from` ([[x, y], ...], CSS pixels; finger i has id i), moved in
+// STEPS steps to `to` and lifted there, each step followed by the app's frames. A touchMove
+// lists every finger down; the touchEnd none (it lifts them all).
+async function gesture(page, cdp, from, to) {
+  const at = (k) => from.map(([x, y], id) => ({id, x: x + (to[id][0] - x) * k,
+                                               y: y + (to[id][1] - y) * k}));
+  const send = (type, touchPoints) => sendInput(
+      page, () => cdp.send("Input.dispatchTouchEvent", {type, touchPoints}));
+  await send("touchStart", at(0));
+  for (let step = 1; step <= STEPS; ++step) await send("touchMove", at(step / STEPS));
+  await send("touchEnd", []);
+  await settle(page);
+}
+
+export default async function touch({browser, siteUrl, check, log}) {
+  // hasTouch: touch events and navigator.maxTouchPoints; isMobile would also change the
+  // viewport's meta handling, which a tablet's desktop-like page does not need.
+  const page = await openPage(browser, `${siteUrl}index.html#preset=gunner-25`,
+                              {viewport: {...VIEWPORT, hasTouch: true, isMobile: false}});
+  await settle(page);
+  await dismissHint(page);
+  const cdp = await page.createCDPSession();
+  const coarse = await page.evaluate(() => matchMedia("(pointer: coarse)").matches);
+  const r = (await pageWidgets(page)).elevation;
+  if (!r) throw new Error("the gunner panel published no 'elevation' widget");
+  // With (pointer: coarse) the app starts at font scale 1.5: its rects are half as large
+  // again as the mouse page's 26 px.
+  log(`(pointer: coarse) ${coarse ? "matches" : "does not match"}; elevation slider ` +
+      `${r.width}×${r.height} px`);
+
+  // One finger on the slider's grab at 25° (the slider runs from −90° to 90°), dragged past
+  // its right end.
+  const before = await pageState(page);
+  const y = r.y + r.height / 2;
+  await gesture(page, cdp, [[r.x + r.width * (25 + 90) / 180, y]], [[r.x + r.width + 40, y]]);
+  const slid = await pageState(page);
+  log(`slider: elevation ${before.gunner.elevation}° → ${slid.gunner.elevation}°`);
+  check(Math.abs(slid.gunner.elevation - 90) < 1,
+        `after a finger dragged the elevation slider past its right end the elevation is ` +
+        `${slid.gunner.elevation}°, not 90°`);
+  const still = jsonDifference(before.camera, slid.camera, 1e-9, "camera");
+  check(still === null, `dragging the slider moved the camera: ${still}`);
+
+  // One finger across the middle of the scene orbits: the camera leaves "auto" for a free
+  // camera, {eye, target, up, fov}.
+  const shot = await screenshot(page);
+  const [cx, cy] = [(panelRight(shot) + shot.width) / 2, shot.height / 2];
+  const orbit = async () => {
+    await gesture(page, cdp, [[cx - 60, cy - 40]], [[cx + 60, cy]]);
+    return (await pageState(page)).camera;
+  };
+  const orbited = (camera) => jsonDifference(slid.camera, camera) !== null;
+  let camera = await orbit();
+  log(`orbit: camera ${JSON.stringify(slid.camera)} → ${JSON.stringify(camera)}`);
+  check(orbited(camera), "the first drag of a finger across the scene (after one on the " +
+                         `panel) left the camera at ${JSON.stringify(camera)}`);
+  if (!orbited(camera)) {  // the pinch needs a free camera to measure: one more drag
+    camera = await orbit();
+    log(`orbit again: camera → ${JSON.stringify(camera)}`);
+  }
+  const free = check(Array.isArray(camera?.eye) && Array.isArray(camera?.target),
+                     "two drags of a finger across the scene left the camera at " +
+                     JSON.stringify(camera));
+
+  // Two fingers 80 px apart spread to 400 px: the wheel's zoom, the eye nearer its target.
+  if (free) {
+    await gesture(page, cdp, [[cx - 40, cy], [cx + 40, cy]], [[cx - 200, cy], [cx + 200, cy]]);
+    const pinched = (await pageState(page)).camera;
+    const [far, near] = [distance(camera.eye, camera.target),
+                         distance(pinched.eye, pinched.target)];
+    log(`pinch out: eye to target ${far.toFixed(2)} → ${near.toFixed(2)}`);
+    check(near < far, `spreading two fingers moved the eye from ${far.toFixed(2)} to ` +
+                      `${near.toFixed(2)} from its target: it zoomed out`);
+  }
+  check(page.problems.length === 0, page.problems.join("; "));
+  await page.close();
+}
