@@ -28,5 +28,7 @@ target_link_options(gimbal-lab PRIVATE
   --preload-file ${FONT}@${FONT})
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SITE_DIR} SUFFIX .js)
 # Emscripten's own HTML output fails in 3.1.6 (docs/web.md), so the page is ours.
-add_custom_command(TARGET gimbal-lab POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/index.html ${SITE_DIR}/index.html)
+add_custom_command(OUTPUT ${SITE_DIR}/index.html
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/index.html ${SITE_DIR}/index.html
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/index.html)
+add_custom_target(web-page ALL DEPENDS ${SITE_DIR}/index.html)
