@@ -1,6 +1,7 @@
 // Real input through the browser: dragging the gunner's elevation slider moves the gun and
-// the DOF readout (as tests/window/window_test.cpp does with xdotool on the desktop), and
-// the key that snaps the elevation to 90° gives the gunner-90 golden.
+// the DOF readout (as tests/window/window_test.cpp does with xdotool on the desktop), the
+// key that snaps the elevation to 90° gives the gunner-90 golden, and a wheel notch zooms
+// as on the desktop.
 import path from "node:path";
 
 import {openScene, pageState, pageWidgets, pressAndSettle, screenshot, sendInput,
@@ -54,7 +55,37 @@ async function dragElevationToItsEnd(page) {
   await settle(page);
 }
 
+// The camera's distance from its target; the automatic camera ("auto") has none in the state.
+const cameraDistance = (state) => typeof state.camera === "object"
+    ? Math.hypot(...state.camera.eye.map((e, i) => e - state.camera.target[i]))
+    : null;
+
+// One notch of a mouse wheel is 100 CSS pixels of deltaY in Chromium, negative away from the
+// user. The app zooms 10% a notch (app/window/camera_control.cpp), in towards the target
+// when the wheel turns away, as GLFW gives it on the desktop; Emscripten 3.1.6's GLFW once
+// passed the pixels with the browser's sign, and one notch went to the limit, the wrong way.
+async function wheelZoomsANotch(browser, siteUrl, check, log) {
+  const page = await openScene(browser, siteUrl, "preset=gunner-80");
+  await sendInput(page, () => page.mouse.move(SCENE.x + SCENE.width / 2, SCENE.height / 2));
+  await sendInput(page, () => page.mouse.wheel({deltaY: -100}));
+  await settle(page);
+  const away = cameraDistance(await pageState(page));
+  await sendInput(page, () => page.mouse.wheel({deltaY: 100}));
+  await sendInput(page, () => page.mouse.wheel({deltaY: 100}));
+  await settle(page);
+  const back = cameraDistance(await pageState(page));
+  log(`wheel: one notch away → distance ${away?.toFixed(2)}, two back → ${back?.toFixed(2)}`);
+  // Two notches back after one in: the distances' ratio is 0.9⁻² (0.9² if the wheel ran the
+  // wrong way; far off if a notch went to the limit).
+  check(away !== null && back !== null && Math.abs(back / away - 1 / 0.81) < 1e-3,
+        `a notch away then two back gave distances ${away} and ${back}: not 10% a notch`);
+  check(page.problems.length === 0, page.problems.join("; "));
+  await page.close();
+}
+
 export default async function input({browser, siteUrl, goldens, out, check, log}) {
+  await wheelZoomsANotch(browser, siteUrl, check, log);
+
   const page = await openScene(browser, siteUrl, "preset=gunner-25");
   const before = await screenshot(page);
   const elevationBefore = (await pageState(page)).gunner.elevation;
