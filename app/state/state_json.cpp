@@ -127,7 +127,7 @@ AppState loadStateFile(const std::string& path, const AppState& base) {
   }
 }
 
-std::string stateToJson(const AppState& s) {
+std::string stateToJson(const AppState& s, int indent) {
   nlohmann::ordered_json doc;
   doc["scene"] = labName(s.lab);
   for (const auto& lab : labs::registry().all()) doc[lab->name()] = lab->writeSection(s);
@@ -140,7 +140,7 @@ std::string stateToJson(const AppState& s) {
     doc["camera"] = "auto";
   }
   doc["panels"] = s.showPanels;
-  return doc.dump(2) + "\n";
+  return indent == kOneLine ? doc.dump() : doc.dump(indent) + "\n";
 }
 
 void saveStateFile(const std::string& path, const AppState& state) {

@@ -26,7 +26,9 @@ AppState stateFromJson(const std::string& text, const AppState& base);
 // The same from a file; messages start with the path.
 AppState loadStateFile(const std::string& path, const AppState& base);
 
-std::string stateToJson(const AppState& state);
+// `indent` spaces a level, as in a state file; kOneLine: one line (a link's), no newline.
+inline constexpr int kOneLine = -1;
+std::string stateToJson(const AppState& state, int indent = 2);
 // Writes to a temporary file in the same directory, then renames it over `path`.
 void saveStateFile(const std::string& path, const AppState& state);
 

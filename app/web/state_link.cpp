@@ -1,6 +1,7 @@
 #include "web/state_link.hpp"
 
 #include <cstdint>
+#include <string_view>
 
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
@@ -10,8 +11,8 @@ namespace gimbal::web {
 namespace {
 
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
-constexpr const char* kPresetKey = "preset=";
-constexpr const char* kStateKey = "state=";
+constexpr std::string_view kPresetKey = "preset=";
+constexpr std::string_view kStateKey = "state=";
 
 int sextet(char c) {
   if (c >= 'A' && c <= 'Z') return c - 'A';
@@ -22,7 +23,9 @@ int sextet(char c) {
   return -1;
 }
 
-bool startsWith(const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& text, std::string_view prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
 
 }  // namespace
 
@@ -62,27 +65,23 @@ std::optional<std::string> decodeBase64Url(const std::string& text) {
 
 std::string stateFragment(const AppState& state) {
   // Without the state file's indentation the link is about a third shorter.
-  return kStateKey + encodeBase64Url(json_fields::Json::parse(stateToJson(state)).dump());
+  return std::string(kStateKey) + encodeBase64Url(stateToJson(state, kOneLine));
 }
 
 std::optional<AppState> stateFromFragment(const std::string& fragment, const AppState& base) {
   const std::string text = !fragment.empty() && fragment[0] == '#' ? fragment.substr(1) : fragment;
   if (text.empty()) return std::nullopt;
+  std::string json;
   if (startsWith(text, kPresetKey)) {
-    AppState state =
-        stateFromJson(presetJson(text.substr(std::char_traits<char>::length(kPresetKey))), base);
-    validateState(state);
-    return state;
+    json = presetJson(text.substr(kPresetKey.size()));
+  } else if (startsWith(text, kStateKey)) {
+    const std::optional<std::string> decoded = decodeBase64Url(text.substr(kStateKey.size()));
+    if (!decoded) throw StateError("the link's state is not URL-safe base64");
+    json = *decoded;
+  } else {
+    throw StateError("the link asks for neither #preset=NAME nor #state=...");
   }
-  if (startsWith(text, kStateKey)) {
-    const std::optional<std::string> json =
-        decodeBase64Url(text.substr(std::char_traits<char>::length(kStateKey)));
-    if (!json) throw StateError("the link's state is not URL-safe base64");
-    AppState state = stateFromJson(*json, base);
-    validateState(state);
-    return state;
-  }
-  throw StateError("the link asks for neither #preset=NAME nor #state=...");
+  return stateFromJson(json, base);  // which validates it
 }
 
 }  // namespace gimbal::web

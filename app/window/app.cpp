@@ -141,6 +141,10 @@ bool WindowApp::setUp(std::string& error) {
   glfwSetCharCallback(handle, [](GLFWwindow* w, unsigned) { appOf(w)->wake(); });
   glfwSetWindowRefreshCallback(handle, [](GLFWwindow* w) { appOf(w)->wake(); });
   glfwSetFramebufferSizeCallback(handle, [](GLFWwindow* w, int, int) { appOf(w)->wake(); });
+#ifndef __EMSCRIPTEN__  // GLFW 3.3's; in the browser a new pixel ratio resizes the canvas
+  // A new content scale needs a frame: drawFrame then rebuilds the fonts for it.
+  glfwSetWindowContentScaleCallback(handle, [](GLFWwindow* w, float, float) { appOf(w)->wake(); });
+#endif
 
   renderer_ = render::Renderer::create(error);
   if (!renderer_) return false;

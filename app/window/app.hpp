@@ -37,7 +37,6 @@ class WindowApp {
   // A state file's text, chosen in the browser's file picker (`name` is the file's).
   void loadStateText(const std::string& name, const std::string& text);
   const AppState& state() const { return state_; }
-  void rebuildOverlay() { rebuildOverlay_ = true; }
 
  private:
   // After an event, ImGui needs a few frames to settle hover and layout; then the app waits.
@@ -89,7 +88,7 @@ class WindowApp {
   void changeFontScale(float scale);
   void toggleFullscreen();
   void loadState();
-  // `loaded` replaces the state, and `message` says so.
+  // `loaded` (validated, as every loader does) replaces the state, and `message` says so.
   void adopt(const AppState& loaded, const std::string& message);
   void copyLink();
   void status(const std::string& message);

@@ -296,7 +296,6 @@ void WindowApp::loadStateText(const std::string& name, const std::string& text) 
 }
 
 void WindowApp::adopt(const AppState& loaded, const std::string& message) {
-  validateState(loaded);  // throws StateError, and nothing has changed
   state_ = loaded;
   stopLabs();
   cameraView_ = state_.camera ? std::nullopt : std::optional(labs::CameraView::Auto);
