@@ -18,16 +18,22 @@ if(EMSCRIPTEN)
   return()
 endif()
 
-# BUILD_TESTING (on by default) builds the tests and benchmarks.
+# BUILD_TESTING (on by default) builds the tests.
 include(CTest)
-# GIMBAL_FUZZ builds the libFuzzer targets of tests/fuzz with clang, and every library they
-# use with the same instrumentation (`make fuzz` configures build-fuzz/ so).
-option(GIMBAL_FUZZ "Build the libFuzzer targets (clang)" OFF)
-if(GIMBAL_FUZZ)
+# GIMBAL_BENCHMARKS (on by default, with BUILD_TESTING) builds the benchmarks of `make bench`.
+option(GIMBAL_BENCHMARKS "Build the benchmarks (make bench)" ON)
+# GIMBAL_SANITIZE builds everything with AddressSanitizer and UndefinedBehaviorSanitizer, and
+# the libFuzzer targets of tests/fuzz: one clang build serves both `make sanitize` and `make
+# fuzz` (build-asan/). Every object also carries libFuzzer's coverage instrumentation
+# (fuzzer-no-link, whose hooks the sanitizer runtime stubs out in the test programs); only
+# the fuzz mains link libFuzzer itself.
+option(GIMBAL_SANITIZE "Build with ASan and UBSan, and the libFuzzer targets (clang)" OFF)
+if(GIMBAL_SANITIZE)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "GIMBAL_FUZZ needs clang: configure with CC=clang CXX=clang++")
+    message(FATAL_ERROR "GIMBAL_SANITIZE needs clang: configure with CC=clang CXX=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 include(cmake/Dependencies.cmake)
@@ -38,6 +44,6 @@ add_subdirectory(app)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-if(GIMBAL_FUZZ)
+if(GIMBAL_SANITIZE)
   add_subdirectory(tests/fuzz)
 endif()

@@ -6,8 +6,8 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
 # Debian 12 packages (docs/platform.md, Debian packages). xauth is only a Recommends of xvfb, but xvfb-run needs it.
-# clang-14 and libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) are for `make fuzz`;
-# `make sanitize` uses gcc's own libasan and libubsan, which build-essential brings.
+# ninja-build runs every build. clang-14 and libclang-rt-14-dev (libFuzzer and clang's
+# sanitizer runtimes) are for the one sanitized build of `make sanitize` and `make fuzz`.
 # python3-scipy, nodejs and npm are the peers of tests/peers (the conventions Rosetta stone
 # checked by scipy and three.js); three.js itself is npm's, pinned in tests/peers/three.
 # emscripten builds the browser's page (make web) and chromium runs its tests (tests/web,
@@ -15,7 +15,7 @@ JOBS ?= $(shell nproc)
 PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
   libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev python3-glad fonts-dejavu-core \
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
-  clang-14 libclang-rt-14-dev python3-scipy emscripten chromium
+  ninja-build clang-14 libclang-rt-14-dev python3-scipy emscripten chromium
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)
@@ -51,13 +51,13 @@ $(WEB_TESTS_DIR)/node_modules/.package-lock.json: $(WEB_TESTS_DIR)/package-lock.
 	cd $(WEB_TESTS_DIR) && npm ci --no-audit --no-fund
 
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 test: deps build web
-	cd $(BUILD_DIR) && ctest --output-on-failure
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) --output-junit ctest-junit.xml
 
 # The browser's page, built by Debian's Emscripten from the same sources (docs/web.md):
 # everything lands in build-web/site/, which any static file server can host. Emscripten's
@@ -67,7 +67,7 @@ WEB_PORT ?= 8080
 EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
 web: debian-deps
 	app/web/fetch_imgui_source.sh $(WEB_DIR)
-	@test -f $(WEB_DIR)/CMakeCache.txt || $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR) \
+	@test -f $(WEB_DIR)/CMakeCache.txt || $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR) -G Ninja \
 	  -DCMAKE_BUILD_TYPE=Release -DIMGUI_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)/imgui-1.86
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR) -j$(JOBS)
 	@echo "make web: the page is in $(WEB_DIR)/site/; make web-serve serves it"
@@ -76,55 +76,59 @@ web-serve: web
 	@echo "make web-serve: open http://127.0.0.1:$(WEB_PORT)/ (Ctrl+C stops)"
 	cd $(WEB_DIR)/site && python3 -m http.server --bind 127.0.0.1 $(WEB_PORT)
 
-# The test suite built with AddressSanitizer and UndefinedBehaviorSanitizer, in its own
-# build directory. Any report fails the test that caused it (halt_on_error; UBSan does not
-# recover). tests/sanitize/lsan.supp names the one leak that is Mesa's, not ours. The x11
-# tests (the window driven by xdotool) do not run here: their waits are made for a release
-# build, and Mesa's GLX modules, unloaded by glfwTerminate, show as leaks from "<unknown
-# module>" (tests/sanitize/keep_modules.c). Instead the sanitized window renders frames and a
-# screenshot under Xvfb with those modules kept mapped.
+# One clang-14 build with AddressSanitizer and UndefinedBehaviorSanitizer (GIMBAL_SANITIZE in
+# CMakeLists.txt) serves both `make sanitize` and `make fuzz`, in its own build directory. It
+# is built at -O1 with line tables only: the reports' stack traces keep their files and
+# lines, at a fraction of full debug information's compile and link time. It builds no
+# benchmark and no test that only runs on X11.
+ASAN_DIR ?= build-asan
+ASAN_OPT := -O1 -gline-tables-only -DNDEBUG
+$(ASAN_DIR)/CMakeCache.txt:
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(ASAN_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(ASAN_OPT)" \
+	  -DGIMBAL_SANITIZE=ON -DGIMBAL_BENCHMARKS=OFF
+
+# The test suite, sanitized. Any report fails the test that caused it (halt_on_error; UBSan
+# does not recover). tests/sanitize/lsan.supp names the one leak that is Mesa's, not ours.
+# The x11 tests (the window driven by xdotool) do not run here: their waits are made for a
+# release build, and Mesa's GLX modules, unloaded by glfwTerminate, show as leaks from
+# "<unknown module>" (tests/sanitize/keep_modules.c). Instead the sanitized window renders
+# frames and a screenshot under Xvfb with those modules kept mapped.
 # The web tests do not run here either: they test the page Emscripten built, not this build.
-SANITIZE_DIR ?= build-sanitize
-SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-sanitize: deps
-	@test -f $(SANITIZE_DIR)/CMakeCache.txt || cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_C_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)"
-	cmake --build $(SANITIZE_DIR) -j$(JOBS)
-	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -LE "x11|web"
-	cc -shared -fPIC -o $(SANITIZE_DIR)/keep_modules.so tests/sanitize/keep_modules.c
-	cd $(SANITIZE_DIR) && rm -rf window-smoke && mkdir window-smoke && \
+sanitize: deps $(ASAN_DIR)/CMakeCache.txt
+	cmake --build $(ASAN_DIR) -j$(JOBS)
+	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web" \
+	  --output-junit ctest-junit.xml
+	cc -shared -fPIC -o $(ASAN_DIR)/keep_modules.so tests/sanitize/keep_modules.c
+	cd $(ASAN_DIR) && rm -rf window-smoke && mkdir window-smoke && \
 	  $(SANITIZE_ENV) XDG_CONFIG_HOME=$$PWD/window-smoke xvfb-run -a -s "-screen 0 1280x720x24" \
-	  env LD_PRELOAD=$$PWD/keep_modules.so ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:verify_asan_link_order=0 \
+	  env LD_PRELOAD=$$PWD/keep_modules.so ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 \
 	  ./gimbal-lab window --preset gimbal-zyx-lock --width 640 --height 360 --frames 5 \
 	  --screenshot window-smoke/window.png
 
-# The libFuzzer targets of tests/fuzz (clang, -fsanitize=fuzzer,address,undefined; the
-# libraries with the same flags, in their own build directory), each run for FUZZ_SECONDS
-# on its committed seed corpus plus what earlier runs here found (build-fuzz/corpus/, not
-# committed). A crash, a failed invariant, a leak or a timeout fails; the input that did
-# it is written to build-fuzz/findings/.
-FUZZ_DIR ?= build-fuzz
+# The libFuzzer targets of tests/fuzz (linked with -fsanitize=fuzzer against the sanitized
+# libraries above), each run for FUZZ_SECONDS on its committed seed corpus plus what earlier
+# runs here found ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
+# leak or a timeout fails; the input that did it is written to $(ASAN_DIR)/fuzz/findings/.
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := convert state layout core
-fuzz: deps
-	@test -f $(FUZZ_DIR)/CMakeCache.txt || CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_DIR) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF -DGIMBAL_FUZZ=ON
-	cmake --build $(FUZZ_DIR) -j$(JOBS) --target fuzzers
-	@mkdir -p $(FUZZ_DIR)/findings $(FUZZ_DIR)/logs
+FUZZ_OUT := $(ASAN_DIR)/fuzz
+fuzz: deps $(ASAN_DIR)/CMakeCache.txt
+	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers
+	@mkdir -p $(FUZZ_OUT)/findings $(FUZZ_OUT)/logs
 	@for t in $(FUZZ_TARGETS); do \
-	  mkdir -p $(FUZZ_DIR)/corpus/$$t; \
-	  log=$(FUZZ_DIR)/logs/$$t.log; \
-	  if UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(FUZZ_DIR)/tests/fuzz/fuzz_$$t \
+	  mkdir -p $(FUZZ_OUT)/corpus/$$t; \
+	  log=$(FUZZ_OUT)/logs/$$t.log; \
+	  if UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(ASAN_DIR)/tests/fuzz/fuzz_$$t \
 	      -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-	      -artifact_prefix=$(FUZZ_DIR)/findings/$$t- \
-	      $(FUZZ_DIR)/corpus/$$t tests/fuzz/corpus/$$t > $$log 2>&1; then \
+	      -artifact_prefix=$(FUZZ_OUT)/findings/$$t- \
+	      $(FUZZ_OUT)/corpus/$$t tests/fuzz/corpus/$$t > $$log 2>&1; then \
 	    echo "make fuzz: fuzz_$$t: $$(grep -o 'number_of_executed_units: [0-9]*' $$log) in $(FUZZ_SECONDS) s, no finding"; \
 	  else \
-	    tail -n 40 $$log; echo "make fuzz: fuzz_$$t found something: $(FUZZ_DIR)/findings/, $$log"; exit 1; \
+	    tail -n 40 $$log; echo "make fuzz: fuzz_$$t found something: $(FUZZ_OUT)/findings/, $$log"; exit 1; \
 	  fi; \
 	done
 
@@ -164,4 +168,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR) $(WEB_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(WEB_DIR)

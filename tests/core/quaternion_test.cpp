@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/matrix.hpp"
@@ -186,9 +187,13 @@ TEST(Composition, PassiveProductIsHamiltonAndMatchesTheMatrices) {
     // docs/math.md §3, composition (Q and Q̄): [ε3; η3] = Q(q2)·[ε1; η1] = Q̄(q1)·[ε2; η2].
     EXPECT_LT((compositionQ(q2) * q1.toVector() - q3.toVector()).norm(), 1e-15);
     EXPECT_LT((compositionQbar(q1) * q2.toVector() - q3.toVector()).norm(), 1e-15);
-    // Rotation 1 then rotation 2: passive C3 = C2·C1, active R3 = R1·R2.
-    EXPECT_LT(maxAbsDiff(q3.toPassive(), q2.toPassive() * q1.toPassive()), 1e-15);
-    EXPECT_LT(maxAbsDiff(q3.toActive(), q1.toActive() * q2.toActive()), 1e-15);
+    // Rotation 1 then rotation 2: passive C3 = C2·C1, active R3 = R1·R2. Each entry of a
+    // matrix from a quaternion carries a few ulp of rounding and the product sums three of
+    // them, so the bound is 16 ulp of 1; how many of them show depends on the order the
+    // compiler gives Eigen's sums (clang -O1 reaches 1.07e-15, gcc -O3 stays under 1e-15).
+    const double productBound = 16 * std::numeric_limits<double>::epsilon();
+    EXPECT_LT(maxAbsDiff(q3.toPassive(), q2.toPassive() * q1.toPassive()), productBound);
+    EXPECT_LT(maxAbsDiff(q3.toActive(), q1.toActive() * q2.toActive()), productBound);
   }
 }
 

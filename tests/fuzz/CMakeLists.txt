@@ -1,4 +1,4 @@
-# libFuzzer targets (clang only: configure with CC=clang CXX=clang++ -DGIMBAL_FUZZ=ON, as
+# libFuzzer targets (clang only: configure with CC=clang CXX=clang++ -DGIMBAL_SANITIZE=ON, as
 # `make fuzz` does). The project's libraries are built with the same instrumentation by the
 # top-level CMakeLists. Each target checks its invariants and aborts when one fails.
 set(FUZZ_APP ${PROJECT_SOURCE_DIR}/app)

@@ -10,14 +10,19 @@ add_dependencies(render_test render_peer)
 gimbal_gtest(labs_render_test gl SOURCES labs_render_test.cpp LIBS gimbal_render gimbal_labs)
 
 # Not a test: costs of a 1280×720 frame and of PNG encoding, run by hand.
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE gimbal_render benchmark::benchmark)
+if(GIMBAL_BENCHMARKS)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE gimbal_render benchmark::benchmark)
+endif()
 
-# The window backend needs an X server: ctest runs it under xvfb-run.
-add_executable(render_window_test window_test.cpp)
-target_link_libraries(render_window_test PRIVATE gimbal_render GTest::gtest_main)
-target_compile_definitions(render_window_test PRIVATE RENDER_PEER="$<TARGET_FILE:render_peer>")
-add_dependencies(render_window_test render_peer)
-add_test(NAME render_window_test
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_window_test>)
-set_tests_properties(render_window_test PROPERTIES LABELS x11)
+# The window backend needs an X server: ctest runs it under xvfb-run. The sanitized build
+# (make sanitize) runs no x11 test, so it does not build this one.
+if(NOT GIMBAL_SANITIZE)
+  add_executable(render_window_test window_test.cpp)
+  target_link_libraries(render_window_test PRIVATE gimbal_render GTest::gtest_main)
+  target_compile_definitions(render_window_test PRIVATE RENDER_PEER="$<TARGET_FILE:render_peer>")
+  add_dependencies(render_window_test render_peer)
+  add_test(NAME render_window_test
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_window_test>)
+  set_tests_properties(render_window_test PROPERTIES LABELS x11)
+endif()
