@@ -8,6 +8,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Unity builds (CMake's batches of a target's sources compiled as one file) halve the build:
+# most of a file's compile time goes to the headers it shares with its neighbours (Eigen,
+# nlohmann::json, GoogleTest, CLI11). Names in anonymous namespaces must therefore differ
+# between the files of a target. -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
                     $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>)
 

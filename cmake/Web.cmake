@@ -31,3 +31,6 @@ add_library(gimbal_imgui STATIC
   ${IMGUI_SOURCE_DIR}/backends/imgui_impl_glfw.cpp
   ${IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
 target_include_directories(gimbal_imgui SYSTEM PUBLIC ${IMGUI_SOURCE_DIR})
+# ImGui's files are compiled one by one, as ImGui builds them: its GLFW backend's headers
+# would otherwise tell the OpenGL3 backend that desktop GL's glPolygonMode exists.
+set_target_properties(gimbal_imgui PROPERTIES UNITY_BUILD OFF)

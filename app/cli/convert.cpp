@@ -69,7 +69,7 @@ std::size_t numberCount(Kind kind) {
   return 0;
 }
 
-struct Options {
+struct ConvertOptions {
   std::string from;
   std::string to;
   std::vector<std::string> numbers;
@@ -83,14 +83,14 @@ struct Options {
 
 // An angle as typed, in radians. Degrees are first reduced modulo 360, which is exact, so
 // that 2^100 degrees is the 16° it is and not the rounding error of 2^100·π/180.
-double toRadians(double angle, const Options& opt) {
+double toRadians(double angle, const ConvertOptions& opt) {
   return opt.radians ? angle : deg2rad(std::remainder(angle, 360.0));
 }
 
 // The input, checked and repaired, as the active matrix R. Norms and the determinant's sign
 // are taken scaled, so any finite nonzero input, 1e-300 or 1e300, gives its rotation.
 Eigen::Matrix3d readRotation(const KindSpec& from, const std::vector<double>& v,
-                             const Options& opt) {
+                             const ConvertOptions& opt) {
   switch (from.kind) {
     case Kind::Matrix: {
       Eigen::Matrix3d m;
@@ -157,9 +157,9 @@ struct Output {
   nlohmann::ordered_json equivalents = nlohmann::ordered_json::array();  // one per sequence
 };
 
-std::string angleUnit(const Options& opt) { return opt.radians ? " rad" : "°"; }
+std::string angleUnit(const ConvertOptions& opt) { return opt.radians ? " rad" : "°"; }
 
-void addMatrix(Output& out, const Eigen::Matrix3d& R, const Options& opt) {
+void addMatrix(Output& out, const Eigen::Matrix3d& R, const ConvertOptions& opt) {
   const Eigen::Matrix3d M = opt.passive ? Eigen::Matrix3d(R.transpose()) : R;
   out.text << (opt.passive ? "matrix C (passive, v_body = C v_world, C = R^T)\n"
                            : "matrix R (active, v_world = R v_body)\n");
@@ -184,7 +184,7 @@ void addQuaternion(Output& out, const Eigen::Matrix3d& R) {
   out.json["quaternion"] = {e[0], e[1], e[2], e[3]};
 }
 
-void addAxisAngle(Output& out, const Eigen::Matrix3d& R, const Options& opt) {
+void addAxisAngle(Output& out, const Eigen::Matrix3d& R, const ConvertOptions& opt) {
   const EulerParams::AxisAngle aa = fromActiveRobust(R).params.toAxisAngle();
   const double angle = opt.radians ? aa.angle : rad2deg(aa.angle);
   out.text << "axis-angle\n"
@@ -208,7 +208,8 @@ std::string describe(const EulerSequence& seq) {
          product;
 }
 
-void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R, const Options& opt) {
+void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R,
+              const ConvertOptions& opt) {
   const EulerSolution sol = matrixToEuler(seq, R);
   const double unit = opt.radians ? 1.0 : rad2deg(1.0);
   const Eigen::Vector3d a = sol.angles * unit;
@@ -257,7 +258,7 @@ nlohmann::ordered_json addTools(std::ostringstream& text,
 
 // The Rosetta stone (core/conventions.hpp) for one sequence, at the angles "euler" gives.
 void addEquivalents(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R,
-                    const Options& opt) {
+                    const ConvertOptions& opt) {
   const Eigen::Vector3d angles = matrixToEuler(seq, R).angles;
   const Eigen::Vector3d a = angles * (opt.radians ? 1.0 : rad2deg(1.0));
   out.text << "  euler " << seq.name() << ", α β γ " << formatRow({a[0], a[1], a[2]})
@@ -305,7 +306,7 @@ std::vector<KindSpec> parseTargets(const std::string& list) {
   return targets;
 }
 
-void runConvert(const Options& opt) {
+void runConvert(const ConvertOptions& opt) {
   const KindSpec from = parseKind(opt.from);
   if (from.kind == Kind::Equivalents)
     throw UsageError("equivalents is an output kind, not an input");
@@ -366,7 +367,7 @@ void runConvert(const Options& opt) {
 }  // namespace
 
 void addConvertCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<ConvertOptions>();
   CLI::App* cmd = app.add_subcommand(
       "convert", "Convert one rotation between matrix, Euler angles, quaternion and axis-angle.");
   cmd->add_option("--from", opt->from, "input KIND: matrix | euler:SEQ | quaternion | axis-angle")

@@ -31,7 +31,7 @@ constexpr int kMinSize = 16;
 constexpr int kMaxSize = 8192;
 constexpr int kMaxSweepFrames = 10000;
 
-struct Options {
+struct SnapshotOptions {
   std::optional<std::string> preset;
   std::optional<std::string> stateFile;
   std::string scene;
@@ -120,7 +120,7 @@ Sweep parseSweep(const std::string& text) {
   return sweep;
 }
 
-AppState resolveState(const Options& opt) {
+AppState resolveState(const SnapshotOptions& opt) {
   AppState s;
   try {
     if (opt.preset) s = stateFromJson(presetJson(*opt.preset), s);
@@ -192,7 +192,7 @@ class Snapshotter {
   bool highContrast_;
 };
 
-void runSnapshot(const Options& opt) {
+void runSnapshot(const SnapshotOptions& opt) {
   if (opt.listPresets) {
     for (const auto& name : presetNames()) std::cout << name << '\n';
     return;
@@ -258,7 +258,7 @@ void runSnapshot(const Options& opt) {
 }  // namespace
 
 void addSnapshotCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<SnapshotOptions>();
   CLI::App* cmd = app.add_subcommand(
       "snapshot", "Render a scene headlessly (OSMesa or EGL) to PNG, or a numbered PNG series.");
   auto* preset = cmd->add_option("--preset", opt->preset, "start from a preset (--list-presets)");

@@ -53,6 +53,14 @@ target_sources(gimbal_render PRIVATE
   image.cpp
   headless_renderer.cpp)
 target_include_directories(gimbal_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
+# Each backend includes its system's GL headers, which must not come before glad's in another
+# file of a unity batch; ImGui's backend is compiled with macros of its own.
+set_source_files_properties(
+  ${PROJECT_SOURCE_DIR}/app/platform/osmesa_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/platform/egl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/platform/glfw_context.cpp
+  imgui_impl_opengl3_glad.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The backend source includes "imgui_impl_opengl3.h" from its own folder's headers.
 set_source_files_properties(imgui_impl_opengl3_glad.cpp PROPERTIES
   INCLUDE_DIRECTORIES /usr/include/imgui/backends)

@@ -25,7 +25,8 @@ int readInt(const json& object, const char* key, int min, int max) {
           : v.is_number_integer() && v.get<std::int64_t>() >= min && v.get<std::int64_t>() <= max;
   if (!inRange) {
     throw StateError(std::string("window.") + key + " must be an integer within [" +
-                     std::to_string(min) + ", " + std::to_string(max) + "], got " + describe(v));
+                     std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                     json_fields::describe(v));
   }
   return static_cast<int>(v.get<std::int64_t>());
 }
@@ -67,7 +68,7 @@ Layout parseLayout(const std::string& text) {
   if (doc.contains("sidebar")) {
     const json& side = doc["sidebar"];
     if (side != "left" && side != "right") {
-      throw StateError("sidebar must be \"left\" or \"right\", got " + describe(side));
+      throw StateError("sidebar must be \"left\" or \"right\", got " + json_fields::describe(side));
     }
     layout.sidebarRight = side == "right";
   }

@@ -5,6 +5,7 @@
 
 #include "core/kinematics.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
+#include "labs/rates/rates_colors.hpp"
 #include "ui/plot.hpp"
 
 namespace gimbal::labs::rates {
@@ -18,8 +19,8 @@ const ImVec4 kBetaColor{0.45f, 0.90f, 0.40f, 1.0f};
 const ImVec4 kGammaColor{0.40f, 0.65f, 1.00f, 1.0f};
 const ImVec4 kEpsColors[4] = {kAlphaColor, kBetaColor, kGammaColor, {0.95f, 0.95f, 0.95f, 1.0f}};
 // The ghosts' colours in the scene.
-const ImVec4 kRk4Color{0.30f, 0.95f, 1.00f, 1.0f};
-const ImVec4 kEulerColor{1.00f, 0.55f, 0.10f, 1.0f};
+const ImVec4 kRk4Text{kRk4Color.x(), kRk4Color.y(), kRk4Color.z(), kRk4Color.w()};
+const ImVec4 kEulerText{kEulerColor.x(), kEulerColor.y(), kEulerColor.z(), kEulerColor.w()};
 const ImVec4 kLockSpan{1.00f, 0.10f, 0.90f, 0.30f};
 
 // As wide as the sidebar, this tall (at uiUnit() 1).
@@ -86,9 +87,9 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
   if (hidden & kErrors) {
     hiddenUntilRevealed("the integrations' errors");
   } else {
-    errorText("off: quaternion RK4", sample.errRk4Deg, kRk4Color);
+    errorText("off: quaternion RK4", sample.errRk4Deg, kRk4Text);
     ImGui::SameLine();
-    errorText("  Euler-angle RK4", sample.errEulerDeg, kEulerColor);
+    errorText("  Euler-angle RK4", sample.errEulerDeg, kEulerText);
   }
   if (sample.eulerFailedAt && !(hidden & kErrors)) {
     ImGui::TextColored(kBad, "Euler RK4 stopped at t = %.2f s: a stage hit the lock",
@@ -117,7 +118,7 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
     errors.yMin = 1e-12;
     errors.yMax = 1e3;
     plot(errors, s.t,
-         {{"quaternion RK4", kRk4Color, &s.errRk4Deg}, {"Euler RK4", kEulerColor, &s.errEulerDeg}});
+         {{"quaternion RK4", kRk4Text, &s.errRk4Deg}, {"Euler RK4", kEulerText, &s.errEulerDeg}});
   }
 
   // The table of docs/math.md §4, from the core.

@@ -4,6 +4,7 @@
 
 #include "labs/camera_presets.hpp"
 #include "labs/gimbal/gimbal_scene.hpp"
+#include "labs/rates/rates_colors.hpp"
 #include "scene/draw.hpp"
 
 namespace gimbal::labs::rates {
@@ -16,8 +17,6 @@ using Eigen::Vector3f;
 using Eigen::Vector4f;
 
 const Vector4f kTrailColor{1.0f, 1.0f, 1.0f, 0.9f};
-const Vector4f kRk4Color{0.30f, 0.95f, 1.00f, 1.0f};
-const Vector4f kEulerColor{1.00f, 0.55f, 0.10f, 1.0f};
 constexpr float kTrailRadius = 3.3f;  // just outside the outer ring
 
 // A stick aircraft at attitude R: fuselage, wings and fin as lines.
