@@ -23,7 +23,7 @@ target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render g
 # The font is packed at the path the overlay opens; the heap grows with the canvas.
 target_link_options(gimbal-lab PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1
-  -sEXPORTED_FUNCTIONS=_main,_free,_gimbal_lab_load_state,_gimbal_lab_state_json
+  -sEXPORTED_FUNCTIONS=_main,_free,_gimbal_lab_load_state,_gimbal_lab_state_json,_gimbal_lab_idle
   -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
   --preload-file ${FONT}@${FONT})
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SITE_DIR} SUFFIX .js)

@@ -32,6 +32,10 @@ extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_state_json() {
   return app ? strdup(gimbal::stateToJson(app->state()).c_str()) : nullptr;
 }
 
+// 1 when the app has nothing to draw until the next event (WindowApp::idle), for the page's
+// tests.
+extern "C" EMSCRIPTEN_KEEPALIVE int gimbal_lab_idle() { return app && app->idle() ? 1 : 0; }
+
 int main() {
   using namespace gimbal;
   window::WindowOptions options;

@@ -37,6 +37,9 @@ class WindowApp {
   // A state file's text, chosen in the browser's file picker (`name` is the file's).
   void loadStateText(const std::string& name, const std::string& text);
   const AppState& state() const { return state_; }
+  // Nothing left to draw until the next event: no lab running, no frame owed to the last
+  // event. The browser's tests wait for this instead of for a quiet spell (web_main.cpp).
+  bool idle() { return !animating() && pendingFrames_ == 0; }
 
  private:
   // After an event, ImGui needs a few frames to settle hover and layout; then the app waits.

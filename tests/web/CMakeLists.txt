@@ -9,5 +9,7 @@ foreach(group timing goldens input link corrupt files touch dpr nowebgl)
   add_test(NAME web.${group}
            COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.mjs --site ${GIMBAL_WEB_SITE}
                    --goldens ${PROJECT_SOURCE_DIR}/screenshots --out ${WEB_TEST_OUT} --only ${group})
-  set_tests_properties(web.${group} PROPERTIES LABELS web TIMEOUT 300)
+  # COST: ctest -j starts the long tests first (before it has timings of its own), so that
+  # the short ones fill the other slots instead of waiting at the end.
+  set_tests_properties(web.${group} PROPERTIES LABELS web TIMEOUT 300 COST 30)
 endforeach()

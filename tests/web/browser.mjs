@@ -23,9 +23,11 @@ const FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swift
                "--no-first-run", "--disable-background-networking",
                "--disable-component-update", "--disable-sync"];
 
-// The app draws a few frames after each event and then none while idle: it has settled
-// once its frame count has not moved for this long.
-const QUIET_MS = 500;
+// The app draws a few frames after each event and then none while idle: it has settled once
+// it says it is idle (gimbalLab.idle()) and its frame count has not moved, at this many
+// animation frames in a row. Its frames are drawn in the browser's animation frames, so an
+// event that came in meanwhile has shown itself by then.
+const QUIET_FRAMES = 3;
 const LOAD_TIMEOUT_MS = 60000;  // SwiftShader compiling the shaders on a busy 2-core box
 
 // `extraFlags` go after FLAGS (the nowebgl group's --disable-3d-apis).
@@ -113,16 +115,23 @@ async function waitForFirstFrame(page) {
 const frames = (page) => page.evaluate(() => window.gimbalLab.frames);
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
-// Waits until the frame count has stood still for QUIET_MS; returns the count.
+// Waits, in the page, until the app is idle and its frame count has stood still for
+// QUIET_FRAMES animation frames; returns the count.
 export async function settle(page, timeoutMs = 30000) {
-  const end = Date.now() + timeoutMs;
-  let count = await frames(page), since = Date.now();
-  while (Date.now() - since < QUIET_MS) {
-    if (Date.now() > end) throw new Error(`the page kept drawing for ${timeoutMs / 1000} s`);
-    await sleep(50);
-    const now = await frames(page);
-    if (now !== count) [count, since] = [now, Date.now()];
-  }
+  const count = await page.evaluate((quietFrames, timeout) => new Promise((resolve) => {
+    const end = performance.now() + timeout;
+    let last = window.gimbalLab.frames, quiet = 0;
+    const look = () => {
+      const now = window.gimbalLab.frames;
+      quiet = now === last && window.gimbalLab.idle() ? quiet + 1 : 0;
+      last = now;
+      if (quiet >= quietFrames) resolve(now);
+      else if (performance.now() > end) resolve(null);
+      else requestAnimationFrame(look);
+    };
+    requestAnimationFrame(look);
+  }), QUIET_FRAMES, timeoutMs);
+  if (count === null) throw new Error(`the page kept drawing for ${timeoutMs / 1000} s`);
   return count;
 }
 
@@ -166,8 +175,7 @@ export async function pressAndSettle(page, key, modifier) {
 // what `gimbal-lab snapshot` draws.
 export async function openScene(browser, siteUrl, fragment) {
   const page = await openPage(browser, `${siteUrl}index.html#${fragment}`);
-  await settle(page);
-  await dismissHint(page);
+  await dismissHint(page);  // which settles first
   return page;
 }
 

@@ -12,7 +12,7 @@ add_test(NAME window.x11
                  $<TARGET_FILE:window_tests> --gtest_filter=WindowX11.*)
 add_test(NAME window.no_display
          COMMAND $<TARGET_FILE:window_tests> --gtest_filter=WindowNoDisplay.*)
-set_tests_properties(window.x11 PROPERTIES TIMEOUT 300 LABELS x11)
+set_tests_properties(window.x11 PROPERTIES TIMEOUT 300 LABELS x11 COST 60)
 set_tests_properties(window.no_display PROPERTIES LABELS cpu)
 
 gimbal_gtest(window_unit_tests cpu SOURCES window_units_test.cpp LIBS gimbal_window)
