@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -128,19 +129,22 @@ AppState resolveState(const SnapshotOptions& opt) {
       if (opt.stateFile->empty()) throw UsageError("--state needs a file name");
       s = loadStateFile(*opt.stateFile, s);
     }
-    if (!opt.scene.empty()) s.lab = labs::registry().named(opt.scene)->kind();
-    if (opt.azimuth) s.gunner.azimuthDeg = *opt.azimuth;
-    if (opt.elevation) s.gunner.elevationDeg = *opt.elevation;
+    if (!opt.scene.empty()) s.lab = opt.scene;
+    // The flags of one lab's values go through that lab: its parameters, as --sweep sets
+    // them, or its section, as a state file sets it.
+    const labs::Labs& labs = labs::registry();
+    if (opt.azimuth) parameterOf(labs.of("gunner"), "azimuth")->field(s) = *opt.azimuth;
+    if (opt.elevation) parameterOf(labs.of("gunner"), "elevation")->field(s) = *opt.elevation;
     if (!opt.euler.empty()) {
       const auto sequence = EulerSequence::parse(opt.euler[0]);
       if (!sequence) {
         throw UsageError("unknown Euler sequence " + quoteValue(opt.euler[0]) +
                          "; valid: " + EulerSequence::allNamesText());
       }
-      s.gimbal.sequence = *sequence;
-      s.gimbal.alphaDeg = parseFiniteNumber(opt.euler[1]);
-      s.gimbal.betaDeg = parseFiniteNumber(opt.euler[2]);
-      s.gimbal.gammaDeg = parseFiniteNumber(opt.euler[3]);
+      const nlohmann::json angles = {parseFiniteNumber(opt.euler[1]),
+                                     parseFiniteNumber(opt.euler[2]),
+                                     parseFiniteNumber(opt.euler[3])};
+      labs.of("gimbal").readSection({{"sequence", sequence->name()}, {"angles", angles}}, s);
     }
     if (opt.noUi) s.showPanels = false;
     validateState(s);

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "labs/lab_kind.hpp"
 #include "scene/scene.hpp"
 #include "state/state.hpp"
 #include "ui/widgets.hpp"
@@ -102,7 +101,6 @@ class Lab {
  public:
   virtual ~Lab() = default;
 
-  virtual LabKind kind() const = 0;
   // The state file's "scene" value and the key of the lab's section: "gunner".
   virtual const char* name() const = 0;
   virtual const char* title() const = 0;  // "Gunner's mount"

@@ -7,24 +7,25 @@ namespace gimbal::labs {
 
 Lessons::Lessons(Labs& labs) : labs_(labs) {
   for (const auto& lab : labs.all()) {
-    for (LessonStep& step : lab->lessonSteps()) steps_.push_back({lab->kind(), std::move(step)});
+    for (LessonStep& step : lab->lessonSteps()) steps_.push_back({lab.get(), std::move(step)});
   }
 }
 
 void Lessons::concealAnswers() {
   const bool asking = active_ && !revealed_ && !ended_;
   for (const auto& lab : labs_.all()) {
-    lab->conceal(asking && lab->kind() == stepLab() ? current().conceals : 0);
+    lab->conceal(asking && lab.get() == &stepLab() ? current().conceals : 0);
   }
 }
 
 void Lessons::open(AppState& state) {
-  if (visited_ && !ended_ && stepLab() == state.lab) {
+  const Lab* shown = &labs_.of(state.lab);
+  if (visited_ && !ended_ && &stepLab() == shown) {
     go(step_, state);
     return;
   }
   const auto first = std::find_if(steps_.begin(), steps_.end(),
-                                  [&state](const Entry& e) { return e.lab == state.lab; });
+                                  [shown](const Entry& e) { return e.lab == shown; });
   go(first == steps_.end() ? 0 : static_cast<int>(first - steps_.begin()), state);
 }
 
@@ -131,10 +132,9 @@ bool Lessons::draw(AppState& state, const LabView& view, const ui::PanelStyle& s
   ImGui::TextUnformatted(s.title);
   if (style.bigFont) ImGui::PopFont();
   ui::wrapped(ui::kQuestion, "%s", s.question);
-  const bool ownLab = entry.lab == state.lab;
+  const bool ownLab = entry.lab == &labs_.of(state.lab);
   if (!ownLab) {
-    ui::wrapped(ui::kFail, "This step is in the %s: press \"set up again\".",
-                labs_.of(entry.lab).title());
+    ui::wrapped(ui::kFail, "This step is in the %s: press \"set up again\".", entry.lab->title());
   } else if (s.controls) {
     changed |= s.controls(state);
   }

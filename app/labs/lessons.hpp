@@ -15,7 +15,7 @@ class Lessons {
 
   int stepCount() const { return static_cast<int>(steps_.size()); }
   int step() const { return step_; }
-  LabKind stepLab() const { return steps_[static_cast<std::size_t>(step_)].lab; }
+  const Lab& stepLab() const { return *steps_[static_cast<std::size_t>(step_)].lab; }
   const LessonStep& current() const { return steps_[static_cast<std::size_t>(step_)].step; }
   // A step is set up and its question open (from open() or go() until close()).
   bool active() const { return active_; }
@@ -42,7 +42,7 @@ class Lessons {
 
  private:
   struct Entry {
-    LabKind lab;
+    Lab* lab;
     LessonStep step;
   };
 

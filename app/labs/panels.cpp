@@ -30,8 +30,9 @@ void scenePicker(AppState& state, const Labs& labs, PanelResult& result) {
   ImGui::SetNextItemWidth(260 * ui::uiUnit());
   if (ImGui::BeginCombo("scene", labs.of(state.lab).title())) {
     for (const auto& lab : labs.all()) {
-      if (ImGui::Selectable(lab->title(), lab->kind() == state.lab) && lab->kind() != state.lab) {
-        state.lab = lab->kind();
+      const bool shown = lab.get() == &labs.of(state.lab);
+      if (ImGui::Selectable(lab->title(), shown) && !shown) {
+        state.lab = lab->name();
         result.changed = true;
       }
     }

@@ -1,6 +1,7 @@
 #include "labs/registry.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "labs/control/control_lab.hpp"
 #include "labs/gimbal/gimbal_lab.hpp"
@@ -11,39 +12,25 @@
 
 namespace gimbal::labs {
 
-namespace {
-
-std::unique_ptr<Lab> makeLab(LabKind kind) {
-  switch (kind) {
-    case LabKind::Gunner:
-      return std::make_unique<gunner::GunnerLab>();
-    case LabKind::Gimbal:
-      return std::make_unique<gimbal_lab::GimbalLab>();
-    case LabKind::Rates:
-      return std::make_unique<rates::RatesLab>();
-    case LabKind::Control:
-      return std::make_unique<control::ControlLab>();
-    case LabKind::Interpolate:
-      return std::make_unique<interpolation::InterpolateLab>();
-    case LabKind::Platform:
-      return std::make_unique<inertial::PlatformLab>();
-  }
-  return nullptr;  // not reached: every kind has a case
-}
-
-}  // namespace
-
 Labs::Labs() {
-  for (LabKind kind : kLabOrder) labs_.push_back(makeLab(kind));
+  // The labs, in order: one line each.
+  labs_.push_back(std::make_unique<gunner::GunnerLab>());
+  labs_.push_back(std::make_unique<gimbal_lab::GimbalLab>());
+  labs_.push_back(std::make_unique<rates::RatesLab>());
+  labs_.push_back(std::make_unique<control::ControlLab>());
+  labs_.push_back(std::make_unique<interpolation::InterpolateLab>());
+  labs_.push_back(std::make_unique<inertial::PlatformLab>());
 }
 
-Lab& Labs::of(LabKind kind) {
-  return *std::find_if(labs_.begin(), labs_.end(), [kind](const auto& lab) {
-            return lab->kind() == kind;
-          })->get();
+Lab& Labs::of(std::string_view name) {
+  if (name.empty()) return *labs_.front();
+  const auto at = std::find_if(labs_.begin(), labs_.end(),
+                               [name](const auto& lab) { return lab->name() == name; });
+  if (at == labs_.end()) throw std::logic_error("no lab named " + std::string(name));
+  return **at;
 }
 
-const Lab& Labs::of(LabKind kind) const { return const_cast<Labs&>(*this).of(kind); }
+const Lab& Labs::of(std::string_view name) const { return const_cast<Labs&>(*this).of(name); }
 
 const Lab* Labs::named(std::string_view name) const {
   for (const auto& lab : labs_) {
@@ -58,11 +45,12 @@ std::string Labs::namesText() const {
   return text;
 }
 
-LabKind Labs::after(LabKind kind) const {
+std::string Labs::after(std::string_view name) const {
+  const Lab* current = &of(name);
   for (std::size_t i = 0; i < labs_.size(); ++i) {
-    if (labs_[i]->kind() == kind) return labs_[(i + 1) % labs_.size()]->kind();
+    if (labs_[i].get() == current) return labs_[(i + 1) % labs_.size()]->name();
   }
-  return kind;
+  return std::string(name);
 }
 
 const Labs& registry() {

@@ -1,6 +1,6 @@
-// The registry: one instance of every lab, in kLabOrder. Adding a lab means its folder in
-// app/labs/, its section in AppState, its kind in lab_kind.hpp and one case in
-// registry.cpp; the compiler points at the case.
+// The registry: one instance of every lab, in the order the scene picker, Tab and the
+// lessons go through them. Adding a lab means its folder in app/labs/ and its line in
+// registry.cpp (docs/architecture.md).
 #pragma once
 
 #include <memory>
@@ -17,14 +17,16 @@ class Labs {
   Labs();
 
   const std::vector<std::unique_ptr<Lab>>& all() const { return labs_; }
-  Lab& of(LabKind kind);
-  const Lab& of(LabKind kind) const;
+  // By a state's `lab`: the lab of that name, the first lab for an empty name. The name
+  // must be a lab's (the state file reader checks it with named()).
+  Lab& of(std::string_view name);
+  const Lab& of(std::string_view name) const;
   // By the state file's name ("gunner"); null if there is no such lab.
   const Lab* named(std::string_view name) const;
   // "gunner, gimbal": for messages that list the valid names.
   std::string namesText() const;
-  // The lab after `kind`, wrapping round (Tab).
-  LabKind after(LabKind kind) const;
+  // The name of the lab after `name`'s, wrapping round (Tab).
+  std::string after(std::string_view name) const;
 
  private:
   std::vector<std::unique_ptr<Lab>> labs_;

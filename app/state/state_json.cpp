@@ -38,7 +38,7 @@ void readCamera(const Json& c, AppState& s) {
 
 }  // namespace
 
-const char* labName(LabKind kind) { return labs::registry().of(kind).name(); }
+const char* labName(const std::string& lab) { return labs::registry().of(lab).name(); }
 
 void checkCamera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                  const Eigen::Vector3d& up, double fovDegrees) {
@@ -99,7 +99,7 @@ AppState stateFromJson(const std::string& text, const AppState& base) {
       if (!lab) {
         throw StateError("unknown scene " + describe(scene) + "; valid: " + labs.namesText());
       }
-      s.lab = lab->kind();
+      s.lab = lab->name();
     }
     for (const auto& lab : labs.all()) {
       if (doc.contains(lab->name())) lab->readSection(doc[lab->name()], s);

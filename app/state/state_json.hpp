@@ -54,7 +54,8 @@ inline constexpr double kMinUpAngleDegrees = 0.5;  // between "up" and the view 
 void checkCamera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                  const Eigen::Vector3d& up, double fovDegrees);
 
-// The state file's name of a lab: "gunner".
-const char* labName(LabKind kind);
+// The state file's name of a state's lab: "gunner" (also for the empty name that stands for
+// the first lab).
+const char* labName(const std::string& lab);
 
 }  // namespace gimbal

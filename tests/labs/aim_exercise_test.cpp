@@ -8,6 +8,7 @@
 
 #include "core/euler.hpp"
 #include "core/mount.hpp"
+#include "labs/gunner/gunner_state.hpp"
 
 namespace gimbal::labs::gunner {
 namespace {

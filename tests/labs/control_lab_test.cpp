@@ -11,6 +11,7 @@
 
 #include "core/attitude.hpp"
 #include "labs/control/control_scene.hpp"
+#include "labs/control/control_state.hpp"
 #include "labs/control/spacecraft.hpp"
 #include "labs/registry.hpp"
 #include "state/state_json.hpp"
@@ -18,11 +19,11 @@
 namespace gimbal::labs::control {
 namespace {
 
-const ControlLab& lab() { return dynamic_cast<const ControlLab&>(registry().of(LabKind::Control)); }
+const ControlLab& lab() { return dynamic_cast<const ControlLab&>(registry().of("control")); }
 
 AppState controlState() {
   AppState s;
-  s.lab = LabKind::Control;
+  s.lab = "control";
   return s;
 }
 
@@ -67,7 +68,7 @@ SimulationResult freshRun(const ControlState& s, ControlLaw law, double duration
 
 TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
   AppState s = controlState();
-  ControlState& c = s.control;
+  ControlState& c = s.section<ControlState>();
   c.inertia = {0.5, 4.0, 9.5};
   c.k = 0.7;
   c.kd = {0.3, 1.5, 4.0};
@@ -80,7 +81,7 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
   c.duration = 50.0;
   c.t = 12.25;
   c.compare = true;
-  const ControlState loaded = stateFromJson(stateToJson(s), AppState{}).control;
+  const ControlState loaded = stateFromJson(stateToJson(s), AppState{}).section<ControlState>();
   EXPECT_EQ(loaded.inertia, c.inertia);
   EXPECT_EQ(loaded.k, c.k);
   EXPECT_EQ(loaded.kd, c.kd);
@@ -100,7 +101,8 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
 TEST(ControlState, AScalarKdIsWrittenAsOneNumberAndReadAsDTimesOne) {
   const nlohmann::json doc = nlohmann::json::parse(stateToJson(controlState()));
   EXPECT_EQ(doc["control"]["kd"], nlohmann::json::array({2.0}));
-  const ControlState c = stateFromJson(R"({"control": {"kd": [0.5]}})", AppState{}).control;
+  const ControlState c =
+      stateFromJson(R"({"control": {"kd": [0.5]}})", AppState{}).section<ControlState>();
   EXPECT_FALSE(c.kdPerAxis);
   EXPECT_EQ(c.kdDiagonal(), Eigen::Vector3d::Constant(0.5));
 }
@@ -183,7 +185,7 @@ TEST(ControlState, NonFiniteValuesAreRejected) {
   };
   for (std::size_t i = 0; i < breaks.size(); ++i) {
     AppState s = controlState();
-    breaks[i](s.control);
+    breaks[i](s.section<ControlState>());
     EXPECT_THROW(validateState(s), StateError) << "case " << i;
   }
 }
@@ -192,30 +194,31 @@ TEST(ControlState, NonFiniteValuesAreRejected) {
 
 TEST(ControlRuns, ScrubbingTheTimeOrComparingKeepsTheRun) {
   AppState s = controlState();
-  s.control.t = 5.0;
+  s.section<ControlState>().t = 5.0;
   const std::unique_ptr<LabView> first = lab().view(s);
-  s.control.t = 20.0;
-  s.control.compare = true;
+  s.section<ControlState>().t = 20.0;
+  s.section<ControlState>().compare = true;
   const std::unique_ptr<LabView> later = lab().view(s);
   EXPECT_EQ(modelOf(*first).run, modelOf(*later).run);
   ASSERT_NE(modelOf(*later).other, nullptr);
   EXPECT_EQ(modelOf(*later).other->law, ControlLaw::SignEta);
-  s.control.k = 1.5;  // a setting: a new run
+  s.section<ControlState>().k = 1.5;  // a setting: a new run
   EXPECT_NE(modelOf(*lab().view(s)).run, modelOf(*first).run);
 }
 
 TEST(ControlRuns, TheCachedRunHasTheBitsOfAFreshRun) {
   AppState s = controlState();
-  s.control.startRates = {0.05, -0.1, 0.02};
-  s.control.inertia = {1.5, 2.0, 0.8};
+  s.section<ControlState>().startRates = {0.05, -0.1, 0.02};
+  s.section<ControlState>().inertia = {1.5, 2.0, 0.8};
   for (ControlLaw law : {ControlLaw::Plain, ControlLaw::SignEta, ControlLaw::Plain}) {
-    s.control.law = law;
-    s.control.k = 2.0;
+    s.section<ControlState>().law = law;
+    s.section<ControlState>().k = 2.0;
     lab().view(s);  // another setting goes through the cache in between
-    s.control.k = 1.0;
+    s.section<ControlState>().k = 1.0;
     const auto kept = modelOf(*lab().view(s)).run;
     const ControlRun& run = *kept;
-    const SimulationResult fresh = freshRun(s.control, law, s.control.duration);
+    const SimulationResult fresh =
+        freshRun(s.section<ControlState>(), law, s.section<ControlState>().duration);
     ASSERT_EQ(run.result.samples.size(), fresh.samples.size());
     for (std::size_t i = 0; i < fresh.samples.size(); ++i) {
       expectSameSample(run.sample(i), fresh.samples[i]);
@@ -226,13 +229,14 @@ TEST(ControlRuns, TheCachedRunHasTheBitsOfAFreshRun) {
 TEST(ControlRuns, TheFrameAtTimeTIsTheLastSampleOfAFreshRunToT) {
   AppState s = controlState();
   for (double t : {0.0, 0.005, 7.3, 16.0, 30.0}) {
-    s.control.t = t;
+    s.section<ControlState>().t = t;
     const std::unique_ptr<LabView> view = lab().view(s);
     const SimulationSample& shown = modelOf(*view).now();
-    const SimulationResult fresh = freshRun(s.control, s.control.law, t);
+    const SimulationResult fresh =
+        freshRun(s.section<ControlState>(), s.section<ControlState>().law, t);
     expectSameSample(shown, fresh.samples.back());
     EXPECT_GE(shown.t, t);
-    EXPECT_LT(shown.t, t + s.control.h);
+    EXPECT_LT(shown.t, t + s.section<ControlState>().h);
   }
 }
 
@@ -277,17 +281,17 @@ AppState setUpStep(const std::string& title) {
   for (LessonStep& step : owner.lessonSteps()) {
     if (step.title == title) step.setUp(s);
   }
-  EXPECT_EQ(s.lab, LabKind::Control) << "no step " << title;
+  EXPECT_EQ(s.lab, "control") << "no step " << title;
   return s;
 }
 
 TEST(ControlLessons, From350DegreesThePlainLawUnwindsAndSignEtaTurnsTheShortWay) {
   const AppState s = setUpStep("350° about z");
-  EXPECT_TRUE(s.control.compare);
+  EXPECT_TRUE(s.section<ControlState>().compare);
   ASSERT_NO_THROW(validateState(s));
   // §5: about 351° against about 10° over the 30 s run.
-  const double plain = lab().run(s.control, ControlLaw::Plain)->turnedDeg.back();
-  const double sign = lab().run(s.control, ControlLaw::SignEta)->turnedDeg.back();
+  const double plain = lab().run(s.section<ControlState>(), ControlLaw::Plain)->turnedDeg.back();
+  const double sign = lab().run(s.section<ControlState>(), ControlLaw::SignEta)->turnedDeg.back();
   EXPECT_GT(plain, 340.0);
   EXPECT_LT(plain, 360.0);
   EXPECT_GT(sign, 9.0);
@@ -297,11 +301,13 @@ TEST(ControlLessons, From350DegreesThePlainLawUnwindsAndSignEtaTurnsTheShortWay)
 TEST(ControlLessons, ASmallKdSettlesLaterThanTheDefault) {
   const AppState s = setUpStep("A small K_d");
   ASSERT_NO_THROW(validateState(s));
-  ASSERT_LT(s.control.kd[0], 1.0);
-  const std::optional<double> slow = lab().run(s.control, s.control.law)->settledFrom(1.0);
-  ControlState reference = s.control;
+  ASSERT_LT(s.section<ControlState>().kd[0], 1.0);
+  const std::optional<double> slow =
+      lab().run(s.section<ControlState>(), s.section<ControlState>().law)->settledFrom(1.0);
+  ControlState reference = s.section<ControlState>();
   reference.kd.fill(2.0);
-  const std::optional<double> fast = lab().run(reference, s.control.law)->settledFrom(1.0);
+  const std::optional<double> fast =
+      lab().run(reference, s.section<ControlState>().law)->settledFrom(1.0);
   ASSERT_TRUE(fast.has_value());
   EXPECT_TRUE(!slow || *slow > 2 * *fast) << *fast;
 }
@@ -313,12 +319,12 @@ TEST(ControlPlay, RunsTheTimeAtWallClockSpeedAndStopsAtTheEnd) {
   AppState s = controlState();
   player.setPlaying(s, true);
   player.step(s, 12.5, {});
-  EXPECT_EQ(s.control.t, 12.5);
+  EXPECT_EQ(s.section<ControlState>().t, 12.5);
   player.step(s, 100.0, {});
-  EXPECT_EQ(s.control.t, s.control.duration);
+  EXPECT_EQ(s.section<ControlState>().t, s.section<ControlState>().duration);
   EXPECT_FALSE(player.playing());
   player.setPlaying(s, true);  // at the end, play starts the run again
-  EXPECT_EQ(s.control.t, 0.0);
+  EXPECT_EQ(s.section<ControlState>().t, 0.0);
 }
 
 // --- the scene --------------------------------------------------------------------------
@@ -336,26 +342,26 @@ TEST(ControlScene, TheGhostAppearsOnlyWhenTheDesiredAttitudeDiffers) {
     EXPECT_TRUE(rotation.isIdentity(1e-6f));  // the identity, as desired
   }
   // Already at the desired attitude and at rest: nothing moves and there is no ghost.
-  s.control.start = {{1.0, 1.0, 0.0}, 30.0};
-  s.control.desired = s.control.start;
+  s.section<ControlState>().start = {{1.0, 1.0, 0.0}, 30.0};
+  s.section<ControlState>().desired = s.section<ControlState>().start;
   for (double t : {0.0, 15.0}) {
-    s.control.t = t;
+    s.section<ControlState>().t = t;
     EXPECT_EQ(instancesOf(sceneOf(s), models.desiredGhost), 0u) << t;
   }
   // Arrived: sign(η_e) from 350° is within 0.001° of the target at 30 s.
-  s.control = ControlState{};
-  s.control.law = ControlLaw::SignEta;
-  s.control.t = 30.0;
+  s.section<ControlState>() = ControlState{};
+  s.section<ControlState>().law = ControlLaw::SignEta;
+  s.section<ControlState>().t = 30.0;
   EXPECT_EQ(instancesOf(sceneOf(s), models.desiredGhost), 0u);
   EXPECT_EQ(instancesOf(sceneOf(s), models.otherGhost), 0u);
-  s.control.compare = true;  // the plain law is still 1.4° away then
+  s.section<ControlState>().compare = true;  // the plain law is still 1.4° away then
   EXPECT_EQ(instancesOf(sceneOf(s), models.otherGhost), 1u);
 }
 
 TEST(ControlScene, TheNosePathGrowsWithTimeAndEndsAtTheNose) {
   AppState s = controlState();
   EXPECT_TRUE(batchTagged(sceneOf(s), kTagNosePath)->vertices.empty());
-  s.control.t = 13.0;
+  s.section<ControlState>().t = 13.0;
   const scene::Scene scene = sceneOf(s);
   const scene::LineBatch* nose = batchTagged(scene, kTagNosePath);
   ASSERT_GE(nose->vertices.size(), 2u);
@@ -364,12 +370,12 @@ TEST(ControlScene, TheNosePathGrowsWithTimeAndEndsAtTheNose) {
   const Eigen::Vector3f tip = now.state.q.toActive().cast<float>() * kNoseTip;
   EXPECT_TRUE(nose->vertices.back().position.isApprox(tip, 1e-5f));
   EXPECT_TRUE(nose->vertices.front().position.isApprox(
-      attitudeOf(s.control.start).toActive().cast<float>() * kNoseTip, 1e-5f));
+      attitudeOf(s.section<ControlState>().start).toActive().cast<float>() * kNoseTip, 1e-5f));
 }
 
 TEST(ControlScene, MidUnwindingTheBodySpinsBackAboutZAndTheEigenaxisIsZ) {
   AppState s = controlState();
-  s.control.t = 13.0;
+  s.section<ControlState>().t = 13.0;
   const scene::Scene scene = sceneOf(s);
   // From +350° the plain law turns the long way: ω about −z, the axis of what is left ±z.
   const scene::LineBatch* rate = batchTagged(scene, kTagRate);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "labs/gimbal/gimbal_state.hpp"
+
 namespace gimbal::labs::gimbal_lab {
 namespace {
 

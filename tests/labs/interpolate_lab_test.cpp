@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "labs/interpolate/interpolate_scene.hpp"
+#include "labs/interpolate/interpolate_state.hpp"
 #include "labs/registry.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
@@ -14,7 +15,7 @@ namespace gimbal::labs::interpolation {
 namespace {
 
 const InterpolateLab& lab() {
-  return dynamic_cast<const InterpolateLab&>(registry().of(LabKind::Interpolate));
+  return dynamic_cast<const InterpolateLab&>(registry().of("interpolate"));
 }
 
 AppState preset(const char* name) { return stateFromJson(presetJson(name), AppState{}); }
@@ -44,8 +45,8 @@ std::string errorOf(const std::string& section) {
 
 TEST(InterpolateState, EveryFieldRoundTripsThroughTheStateFile) {
   AppState s;
-  s.lab = LabKind::Interpolate;
-  InterpolateState& i = s.interpolate;
+  s.lab = "interpolate";
+  InterpolateState& i = s.section<InterpolateState>();
   i.sequence = *EulerSequence::parse("zxz");
   i.fromDeg = {1.5, -2.5, 370.0};
   i.toDeg = {-100.0, 45.25, 0.0};
@@ -53,7 +54,8 @@ TEST(InterpolateState, EveryFieldRoundTripsThroughTheStateFile) {
   i.show = InterpolationShow::Nlerp;
   i.duration = 7.5;
   i.time = 3.25;
-  const InterpolateState loaded = stateFromJson(stateToJson(s), AppState{}).interpolate;
+  const InterpolateState loaded =
+      stateFromJson(stateToJson(s), AppState{}).section<InterpolateState>();
   EXPECT_EQ(loaded.sequence.name(), "zxz");
   EXPECT_EQ(loaded.fromDeg, i.fromDeg);
   EXPECT_EQ(loaded.toDeg, i.toDeg);
@@ -76,27 +78,28 @@ TEST(InterpolateState, BadValuesAreNamed) {
   EXPECT_NE(errorOf(R"({"short_way": 1})").find("short_way"), std::string::npos);
   EXPECT_NE(errorOf(R"({"speed": 1})").find("unknown key 'speed'"), std::string::npos);
   AppState s;
-  s.interpolate.fromDeg[1] = std::numeric_limits<double>::quiet_NaN();
+  s.section<InterpolateState>().fromDeg[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(validateState(s), StateError);
 }
 
 TEST(InterpolateRun, ScrubbingOrChangingTheShownPathsKeepsTheRun) {
   AppState s = preset("interpolate-regular");
   const std::unique_ptr<LabView> first = lab().view(s);
-  s.interpolate.time = 3.0;
-  s.interpolate.show = InterpolationShow::Euler;
+  s.section<InterpolateState>().time = 3.0;
+  s.section<InterpolateState>().show = InterpolationShow::Euler;
   EXPECT_EQ(modelOf(*lab().view(s)).run, modelOf(*first).run);
-  s.interpolate.shortWay = false;
+  s.section<InterpolateState>().shortWay = false;
   EXPECT_NE(modelOf(*lab().view(s)).run, modelOf(*first).run);
 }
 
 TEST(InterpolateRun, TheAttitudesShownAreTheCoresAtSEqualsTOverTheDuration) {
   AppState s = preset("interpolate-near-lock");
   for (double t : {0.0, 0.7, 2.0, 4.0}) {
-    s.interpolate.time = t;
+    s.section<InterpolateState>().time = t;
     const InterpolateModel& m = modelOf(*lab().view(s));
     for (Interpolation method : kInterpolations) {
-      const EulerParams core = gimbal::interpolate(method, endsOf(s.interpolate), t / 4.0);
+      const EulerParams core =
+          gimbal::interpolate(method, endsOf(s.section<InterpolateState>()), t / 4.0);
       EXPECT_EQ(m.at(method).toVector(), core.toVector()) << t;
     }
   }
@@ -132,7 +135,7 @@ std::vector<double> anglesFromAxis(const scene::LineBatch& trail, const Eigen::V
 
 TEST(InterpolateScene, SlerpsTrailsAreCirclesAboutItsAxisAndTheEulerTrailsAreNot) {
   AppState s = preset("interpolate-near-lock");
-  s.interpolate.time = 4.0;
+  s.section<InterpolateState>().time = 4.0;
   const scene::Scene scene = sceneOf(s);
   const scene::LineBatch* axisLine = batchTagged(scene, kTagSlerpAxis);
   ASSERT_NE(axisLine, nullptr);
@@ -154,27 +157,27 @@ TEST(InterpolateScene, SlerpsTrailsAreCirclesAboutItsAxisAndTheEulerTrailsAreNot
 
 TEST(InterpolateScene, TheTrailsGrowWithTimeAndEndAtTheNoseNow) {
   AppState s = preset("interpolate-regular");
-  s.interpolate.time = 1.0;
+  s.section<InterpolateState>().time = 1.0;
   const std::size_t early = batchTagged(sceneOf(s), "nose-euler")->vertices.size();
-  s.interpolate.time = 3.0;
+  s.section<InterpolateState>().time = 3.0;
   const scene::Scene later = sceneOf(s);
   const scene::LineBatch* nose = batchTagged(later, "nose-euler");
   EXPECT_GT(nose->vertices.size(), early);
-  const EulerParams now =
-      gimbal::interpolate(Interpolation::EulerLinear, endsOf(s.interpolate), 3.0 / 4.0);
+  const EulerParams now = gimbal::interpolate(Interpolation::EulerLinear,
+                                              endsOf(s.section<InterpolateState>()), 3.0 / 4.0);
   EXPECT_TRUE(nose->vertices.back().position.isApprox(
       kTrailRadius * now.toActive().col(0).cast<float>(), 1e-5f));
 }
 
 TEST(InterpolateScene, OnePathAtATimeDrawsOnlyItsBodyAndTrails) {
   AppState s = preset("interpolate-regular");
-  s.interpolate.show = InterpolationShow::Euler;
+  s.section<InterpolateState>().show = InterpolationShow::Euler;
   const scene::Scene scene = sceneOf(s);
   EXPECT_NE(batchTagged(scene, "nose-euler"), nullptr);
   EXPECT_EQ(batchTagged(scene, "nose-slerp"), nullptr);
   EXPECT_EQ(batchTagged(scene, kTagSlerpAxis), nullptr);
   EXPECT_EQ(scene.meshes.size(), 2u);  // the body and the sphere
-  s.interpolate.show = InterpolationShow::All;
+  s.section<InterpolateState>().show = InterpolationShow::All;
   EXPECT_EQ(sceneOf(s).meshes.size(), 4u);  // three bodies and the sphere
 }
 
@@ -185,7 +188,7 @@ AppState setUpStep(const std::string& title) {
   for (LessonStep& step : owner.lessonSteps()) {
     if (step.title == title) step.setUp(s);
   }
-  EXPECT_EQ(s.lab, LabKind::Interpolate) << "no step " << title;
+  EXPECT_EQ(s.lab, "interpolate") << "no step " << title;
   EXPECT_NO_THROW(validateState(s));
   return s;
 }
@@ -200,19 +203,19 @@ TEST(InterpolateLessons, TheLongWayRoundIs340DegreesAndTheFlipMakesIt20) {
   const std::vector<double>& toGo = run.path(Interpolation::Slerp).toGoDeg;
   EXPECT_GT(*std::max_element(toGo.begin(), toGo.end()), 179.0);
   EXPECT_NEAR(toGo.front(), 20.0, 1e-9);
-  s.interpolate.shortWay = true;
+  s.section<InterpolateState>().shortWay = true;
   EXPECT_NEAR(modelOf(*lab().view(s)).run->path(Interpolation::Slerp).lengthDeg, 20.0, 1e-6);
 }
 
 TEST(InterpolatePlay, RunsTheTimeAtWallClockSpeedAndStopsAtB) {
   InterpolateLab player;
   AppState s = preset("interpolate-regular");
-  s.interpolate.time = 0.0;
+  s.section<InterpolateState>().time = 0.0;
   player.setPlaying(s, true);
   player.step(s, 1.5, {});
-  EXPECT_EQ(s.interpolate.time, 1.5);
+  EXPECT_EQ(s.section<InterpolateState>().time, 1.5);
   player.step(s, 10.0, {});
-  EXPECT_EQ(s.interpolate.time, s.interpolate.duration);
+  EXPECT_EQ(s.section<InterpolateState>().time, s.section<InterpolateState>().duration);
   EXPECT_FALSE(player.playing());
 }
 

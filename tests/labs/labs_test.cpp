@@ -7,7 +7,9 @@
 
 #include "bare_imgui.hpp"
 #include "core/euler.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_lab.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "labs/lessons.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
@@ -19,7 +21,7 @@ namespace {
 // A state with every parameter of `lab` moved off its default, inside its range.
 AppState distinctState(const Lab& lab) {
   AppState s;
-  s.lab = lab.kind();
+  s.lab = lab.name();
   // Small values: inside every range, and different from every default.
   double value = 1.25;
   for (const Parameter& p : lab.parameters()) {
@@ -34,7 +36,7 @@ TEST(EveryLab, RoundTripsThroughTheStateFile) {
     const AppState s = distinctState(*lab);
     const std::string text = stateToJson(s);
     const AppState loaded = stateFromJson(text, AppState{});
-    EXPECT_EQ(loaded.lab, lab->kind()) << lab->name();
+    EXPECT_EQ(loaded.lab, lab->name()) << lab->name();
     EXPECT_EQ(stateToJson(loaded), text) << lab->name();
     for (const Parameter& p : lab->parameters()) {
       AppState a = s, b = loaded;
@@ -55,7 +57,7 @@ TEST(EveryLab, HasItsOwnNameAndParameterNames) {
       EXPECT_TRUE(parameters.insert(p.name).second) << lab->name() << " " << p.name;
     }
   }
-  EXPECT_EQ(names.size(), std::size(kLabOrder));
+  EXPECT_EQ(names.size(), registry().all().size());
 }
 
 class EveryLabPanels : public test::BareImGui {};
@@ -102,17 +104,17 @@ TEST(Sweep, DwellsExactlyOnTheSingularAngles) {
   Labs labs;
   AppState s;
   const auto gunnerAt = [&](double t) {
-    return sweptAt(labs.of(LabKind::Gunner), s, t,
-                   [](AppState& a) -> double& { return a.gunner.elevationDeg; });
+    return sweptAt(labs.of("gunner"), s, t,
+                   [](AppState& a) -> double& { return a.section<GunnerState>().elevationDeg; });
   };
   EXPECT_EQ(gunnerAt(0.0), 0.0);
   EXPECT_EQ(gunnerAt(3.5), 90.0);
   EXPECT_NEAR(gunnerAt(1.5), 45.0, 1e-12);
   EXPECT_EQ(gunnerAt(8.0 + 3.5), 90.0);  // it repeats
   const auto betaAt = [&](const char* sequence, double t) {
-    s.gimbal.sequence = *EulerSequence::parse(sequence);
-    return sweptAt(labs.of(LabKind::Gimbal), s, t,
-                   [](AppState& a) -> double& { return a.gimbal.betaDeg; });
+    s.section<GimbalState>().sequence = *EulerSequence::parse(sequence);
+    return sweptAt(labs.of("gimbal"), s, t,
+                   [](AppState& a) -> double& { return a.section<GimbalState>().betaDeg; });
   };
   EXPECT_EQ(betaAt("ZYX", 3.5), 90.0);
   EXPECT_EQ(betaAt("ZYX", 10.5), -90.0);
@@ -128,14 +130,15 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
     AppState s;
     lessons.go(i, s);
     EXPECT_NO_THROW(validateState(s)) << "step " << i + 1;
-    EXPECT_EQ(s.lab, lessons.stepLab()) << "step " << i + 1;
-    const auto& gunner = dynamic_cast<const gunner::GunnerLab&>(labs.of(LabKind::Gunner));
+    EXPECT_STREQ(labs.of(s.lab).name(), lessons.stepLab().name()) << "step " << i + 1;
+    const auto& gunner = dynamic_cast<const gunner::GunnerLab&>(labs.of("gunner"));
     aiming += gunner.exercise.ready() ? 1 : 0;
     EXPECT_FALSE(gunner.exercise.running()) << "step " << i + 1;  // it waits for Space
-    if (s.lab != LabKind::Gimbal) continue;
-    const EulerSequence& seq = s.gimbal.sequence;
-    const Eigen::Vector3d angles(deg2rad(s.gimbal.alphaDeg), deg2rad(s.gimbal.betaDeg),
-                                 deg2rad(s.gimbal.gammaDeg));
+    if (s.lab != "gimbal") continue;
+    const EulerSequence& seq = s.section<GimbalState>().sequence;
+    const Eigen::Vector3d angles(deg2rad(s.section<GimbalState>().alphaDeg),
+                                 deg2rad(s.section<GimbalState>().betaDeg),
+                                 deg2rad(s.section<GimbalState>().gammaDeg));
     const EulerSolution solution = matrixToEuler(seq, eulerToMatrix(seq, angles));
     // The Euler-parameter steps stand away from any lock: no lock banner over them.
     if (std::string(lessons.current().chapter) == "Euler parameters") {
@@ -143,7 +146,8 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
     } else {
       EXPECT_TRUE(solution.gimbalLock) << "step " << i + 1;
       // docs/math.md §1: α = 40°, γ = 15° give α−γ = 25° at +90° and α+γ = 55° at −90°.
-      EXPECT_NEAR(rad2deg(solution.combinationValue), s.gimbal.betaDeg > 0 ? 25.0 : 55.0, 1e-9);
+      EXPECT_NEAR(rad2deg(solution.combinationValue),
+                  s.section<GimbalState>().betaDeg > 0 ? 25.0 : 55.0, 1e-9);
       ++locked;
     }
   }

@@ -15,12 +15,16 @@
 #include "core/quaternion.hpp"
 #include "labs/control/control_lab.hpp"
 #include "labs/control/control_panel.hpp"
+#include "labs/control/control_state.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_lab.hpp"
 #include "labs/gunner/gunner_panel.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "labs/interpolate/interpolate_panel.hpp"
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
 
@@ -41,7 +45,7 @@ class LessonSteps : public test::BareImGui {
       lessons.go(i, s);
       if (lessons.current().title == title) {
         ASSERT_NO_THROW(validateState(s)) << title;
-        ASSERT_EQ(s.lab, lessons.stepLab()) << title;
+        ASSERT_STREQ(labs.of(s.lab).name(), lessons.stepLab().name()) << title;
         return;
       }
     }
@@ -77,17 +81,18 @@ class LessonSteps : public test::BareImGui {
 
 TEST_F(LessonSteps, TwentyFiveOrEightyTheTargetSlidesAcrossTheSightAtTenDegreesPerSecond) {
   go("25° or 80°?");
-  EXPECT_EQ(s.gunner.elevationDeg, 25.0);
+  EXPECT_EQ(s.section<GunnerState>().elevationDeg, 25.0);
   EXPECT_EQ(hidden(), gunner::kRateFactor);
   // On the line of sight at first, then off it by the slide's 10°/s.
   const Eigen::Vector3d gun =
-      GunnerMount{deg2rad(s.gunner.azimuthDeg), deg2rad(25.0)}.lineOfSight();
+      GunnerMount{deg2rad(s.section<GunnerState>().azimuthDeg), deg2rad(25.0)}.lineOfSight();
   const auto targetSight = [&] {
-    return GunnerMount{deg2rad(s.gunner.target.azimuthDeg), deg2rad(s.gunner.target.elevationDeg)}
+    return GunnerMount{deg2rad(s.section<GunnerState>().target.azimuthDeg),
+                       deg2rad(s.section<GunnerState>().target.elevationDeg)}
         .lineOfSight();
   };
   EXPECT_LT((targetSight() - gun).norm(), 1e-12);
-  Lab& lab = labs.of(LabKind::Gunner);
+  Lab& lab = labs.of("gunner");
   EXPECT_TRUE(lab.running());
   lab.step(s, 0.3, {});
   EXPECT_NEAR(rad2deg(std::acos(std::min(1.0, targetSight().dot(gun)))), 3.0, 1e-6);
@@ -105,10 +110,10 @@ TEST_F(LessonSteps, TwentyFiveOrEightyTheTargetSlidesAcrossTheSightAtTenDegreesP
 
 TEST_F(LessonSteps, StraightUpHidesTheDofUntilRevealedAndAnswersOne) {
   go("Straight up");
-  EXPECT_EQ(s.gunner.elevationDeg, 90.0);
+  EXPECT_EQ(s.section<GunnerState>().elevationDeg, 90.0);
   EXPECT_EQ(hidden(), gunner::kDofReadout);
   const std::string text = answer();
-  const GunnerMount m{deg2rad(s.gunner.azimuthDeg), deg2rad(90.0)};
+  const GunnerMount m{deg2rad(s.section<GunnerState>().azimuthDeg), deg2rad(90.0)};
   EXPECT_EQ(m.effectiveDof(), 1);
   EXPECT_SAYS(text, "Effective DOF = 1");
   EXPECT_SAYS(text, "1.000 and 0.000");
@@ -116,7 +121,7 @@ TEST_F(LessonSteps, StraightUpHidesTheDofUntilRevealedAndAnswersOne) {
 
 TEST_F(LessonSteps, TryToAimWaitsForSpaceAndAnswersWhereTheRateAndThePerfectGunnerFail) {
   go("Try to aim");
-  gunner::GunnerLab& lab = dynamic_cast<gunner::GunnerLab&>(labs.of(LabKind::Gunner));
+  gunner::GunnerLab& lab = dynamic_cast<gunner::GunnerLab&>(labs.of("gunner"));
   EXPECT_TRUE(lab.exercise.ready());
   EXPECT_FALSE(lab.exercise.running());
   EXPECT_STREQ(lab.playNoun(), "pass");
@@ -124,7 +129,7 @@ TEST_F(LessonSteps, TryToAimWaitsForSpaceAndAnswersWhereTheRateAndThePerfectGunn
   lab.step(s, 1.0, {});
   EXPECT_EQ(lab.exercise.time(), t0);  // it does not start by itself
   // The gun starts on the target, 15° up.
-  EXPECT_NEAR(s.gunner.elevationDeg, 15.0, 1e-9);
+  EXPECT_NEAR(s.section<GunnerState>().elevationDeg, 15.0, 1e-9);
   EXPECT_LT(lab.exercise.errorDeg(), 1e-9);
 
   const std::string text = answer();
@@ -185,7 +190,7 @@ TEST_F(LessonSteps, TheSingularMatrixNamesTheEntriesTheLockFixes) {
   EXPECT_SAYS(text, "det[a1 a2 a3] = 0.0000");
 
   // Away from lock the text does not claim it.
-  s.gimbal.betaDeg = 80.0;
+  s.section<GimbalState>().betaDeg = 80.0;
   const std::string away = answer();
   EXPECT_EQ(away.find("only 0 and ±1"), std::string::npos) << away;
 }
@@ -212,7 +217,7 @@ TEST_F(LessonSteps, TheWorkedExampleUsesTheNearestRotationAsConvertDoes) {
 TEST_F(LessonSteps, HalfATurnIsStagedAboutBodyXWithoutALockAndTheTraceFormulaDividesByZero) {
   go("Half a turn");
   EXPECT_EQ(hidden(), gimbal_lab::kEulerParams);
-  const gimbal_lab::GimbalModel m = gimbal_lab::GimbalModel::of(s.gimbal);
+  const gimbal_lab::GimbalModel m = gimbal_lab::GimbalModel::of(s.section<GimbalState>());
   EXPECT_FALSE(m.locked());  // no gimbal-lock banner over the quaternion lesson
   const EulerParams::AxisAngle turn = fromActive(m.R).toAxisAngle();
   EXPECT_NEAR(rad2deg(turn.angle), 180.0, 1e-9);
@@ -271,7 +276,7 @@ TEST_F(LessonSteps, RatesNearLockHidesTheFactorAndAnswersFromTheRun) {
   go("Rates near lock");
   EXPECT_EQ(hidden(), rates::kLockFactor);
   const std::string text = answer();
-  const double omega = s.rates.omegaDegPerS.norm();
+  const double omega = s.section<RatesState>().omegaDegPerS.norm();
   EXPECT_SAYS(text, format("|ω| = %.2f °/s", omega));
   // docs/math.md §4's table.
   EXPECT_SAYS(text, "0.71, 40.5, 405 and 4051 rad/s");
@@ -291,9 +296,9 @@ TEST_F(LessonSteps, ThreeFiftyAboutZHidesTheWholeTurnAndGivesBothLawsTurns) {
   go("350° about z");
   EXPECT_EQ(hidden(), control::kWholeTurn);
   const std::string text = answer();
-  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of(LabKind::Control));
-  const double plain = lab.run(s.control, ControlLaw::Plain)->turnedDeg.back();
-  const double sign = lab.run(s.control, ControlLaw::SignEta)->turnedDeg.back();
+  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of("control"));
+  const double plain = lab.run(s.section<ControlState>(), ControlLaw::Plain)->turnedDeg.back();
+  const double sign = lab.run(s.section<ControlState>(), ControlLaw::SignEta)->turnedDeg.back();
   EXPECT_GT(plain, 340.0);  // docs/math.md §5: about 351° against 10°
   EXPECT_LT(sign, 15.0);
   EXPECT_SAYS(text, format("the plain law turns the body %.1f°", plain));
@@ -304,8 +309,9 @@ TEST_F(LessonSteps, VNeverIncreasesYetThePlainLawTurnsTheLongWay) {
   go("V never increases");
   EXPECT_EQ(hidden(), 0u);  // the readout shows V falling: that is the premise, not the answer
   const std::string text = answer();
-  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of(LabKind::Control));
-  const std::shared_ptr<const control::ControlRun> run = lab.run(s.control, ControlLaw::Plain);
+  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of("control"));
+  const std::shared_ptr<const control::ControlRun> run =
+      lab.run(s.section<ControlState>(), ControlLaw::Plain);
   // docs/math.md §5: V(0) = k[ε_eᵀε_e + (η_e − 1)²] at rest, 350° about z: η_e = cos 175°.
   const double eta = std::cos(deg2rad(175.0));
   EXPECT_NEAR(run->V.front(), (1.0 - eta * eta) + (eta - 1.0) * (eta - 1.0), 1e-12);
@@ -317,18 +323,20 @@ TEST_F(LessonSteps, VNeverIncreasesYetThePlainLawTurnsTheLongWay) {
 
 TEST_F(LessonSteps, ASmallKdDrainsVSlowlyAndSettlesLater) {
   go("A small K_d");
-  EXPECT_EQ(s.control.kd[0], 0.3);
+  EXPECT_EQ(s.section<ControlState>().kd[0], 0.3);
   const std::string text = answer();
-  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of(LabKind::Control));
+  const auto& lab = dynamic_cast<const control::ControlLab&>(labs.of("control"));
   // The steepest dV/dt = −ωᵀK_dω of the run, from the live run and from its own ω.
-  const std::shared_ptr<const control::ControlRun> run = lab.run(s.control, s.control.law);
+  const std::shared_ptr<const control::ControlRun> run =
+      lab.run(s.section<ControlState>(), s.section<ControlState>().law);
   double steepest = 0.0;
   for (double v : run->Vdot) steepest = std::min(steepest, v);
   EXPECT_SAYS(text, format("K_d = 0.30: dV/dt at most %.4f", steepest));
-  ControlState reference = s.control;
+  ControlState reference = s.section<ControlState>();
   reference.kd.fill(2.0);
   const std::optional<double> slow = run->settledFrom(1.0);
-  const std::optional<double> fast = lab.run(reference, s.control.law)->settledFrom(1.0);
+  const std::optional<double> fast =
+      lab.run(reference, s.section<ControlState>().law)->settledFrom(1.0);
   ASSERT_TRUE(slow && fast);
   EXPECT_GT(*slow, *fast);
   EXPECT_SAYS(text, format("within 1° from %.1f s", *slow));
@@ -351,13 +359,14 @@ TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
   s = stateFromJson(presetJson("gunner-80"), AppState{});
   lessons.open(s);
   EXPECT_STREQ(lessons.current().title, "25° or 80°?");
-  EXPECT_EQ(s.gunner.elevationDeg, 25.0);  // the question's 25°, not the preset's 80°
+  EXPECT_EQ(s.section<GunnerState>().elevationDeg,
+            25.0);  // the question's 25°, not the preset's 80°
 
   s = stateFromJson(presetJson("gimbal-zyx"), AppState{});
   lessons.open(s);
-  EXPECT_EQ(lessons.stepLab(), LabKind::Gimbal);
+  EXPECT_STREQ(lessons.stepLab().name(), "gimbal");
   EXPECT_STREQ(lessons.current().title, "β = 90°");
-  EXPECT_EQ(s.gimbal.betaDeg, 90.0);
+  EXPECT_EQ(s.section<GimbalState>().betaDeg, 90.0);
 
   // Reopened in the same scene, it goes on where it was.
   lessons.next(s);
@@ -370,19 +379,19 @@ TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
 
 TEST_F(LessonSteps, OnlyTheStepsOwnLabHidesAndRevealOrCloseShowsAll) {
   go("Straight up");
-  EXPECT_EQ(labs.of(LabKind::Gunner).concealed(), gunner::kDofReadout);
+  EXPECT_EQ(labs.of("gunner").concealed(), gunner::kDofReadout);
   for (const auto& lab : labs.all()) {
-    if (lab->kind() != LabKind::Gunner) {
+    if (lab->name() != std::string_view("gunner")) {
       EXPECT_EQ(lab->concealed(), 0u) << lab->name();
     }
   }
   lessons.reveal();
-  EXPECT_EQ(labs.of(LabKind::Gunner).concealed(), 0u);
+  EXPECT_EQ(labs.of("gunner").concealed(), 0u);
   go("Straight up");
   lessons.close();
-  EXPECT_EQ(labs.of(LabKind::Gunner).concealed(), 0u);
+  EXPECT_EQ(labs.of("gunner").concealed(), 0u);
   // A snapshot's labs (the registry) never hide anything.
-  EXPECT_EQ(registry().of(LabKind::Gunner).concealed(), 0u);
+  EXPECT_EQ(registry().of("gunner").concealed(), 0u);
 }
 
 TEST_F(LessonSteps, AfterTheLastStepNextSaysTheEndInsteadOfHidingTheAnswerAgain) {

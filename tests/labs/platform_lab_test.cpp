@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "labs/platform/platform_scene.hpp"
+#include "labs/platform/platform_state.hpp"
 #include "labs/registry.hpp"
 #include "scene/models.hpp"
 #include "state/presets.hpp"
@@ -14,9 +15,7 @@
 namespace gimbal::labs::inertial {
 namespace {
 
-const PlatformLab& lab() {
-  return dynamic_cast<const PlatformLab&>(registry().of(LabKind::Platform));
-}
+const PlatformLab& lab() { return dynamic_cast<const PlatformLab&>(registry().of("platform")); }
 
 AppState preset(const char* name) { return stateFromJson(presetJson(name), AppState{}); }
 
@@ -33,15 +32,15 @@ std::string errorOf(const std::string& section) {
 
 TEST(PlatformState, EveryFieldRoundTripsThroughTheStateFile) {
   AppState s;
-  s.lab = LabKind::Platform;
-  PlatformState& p = s.platform;
+  s.lab = "platform";
+  PlatformState& p = s.section<PlatformState>();
   p.path = PlatformPath::Rates;
   p.ratesDegPerS = {1.5, -2.25, 3.0};
   p.servoLimitDegPerS = 12.5;
   p.view = PlatformView::Four;
   p.duration = 33.0;
   p.time = 7.25;
-  const PlatformState loaded = stateFromJson(stateToJson(s), AppState{}).platform;
+  const PlatformState loaded = stateFromJson(stateToJson(s), AppState{}).section<PlatformState>();
   EXPECT_EQ(loaded.path, PlatformPath::Rates);
   EXPECT_EQ(loaded.ratesDegPerS, p.ratesDegPerS);
   EXPECT_EQ(loaded.servoLimitDegPerS, 12.5);
@@ -65,9 +64,9 @@ TEST(PlatformState, BadValuesAreNamed) {
 TEST(PlatformRun, TheFrameAtTimeTIsAFreshRunToT) {
   AppState s = preset("platform-pitch-over");
   for (double t : {0.0, 0.37, 8.0, 9.1, 18.0}) {
-    s.platform.time = t;
+    s.section<PlatformState>().time = t;
     const PlatformSample shown = modelOf(s).now();
-    PlatformSimulation fresh(settingsOf(s.platform));
+    PlatformSimulation fresh(settingsOf(s.section<PlatformState>()));
     while (fresh.sample().t < t - 1e-9) fresh.step();
     EXPECT_EQ(shown.step, fresh.sample().step) << t;
     EXPECT_EQ(shown.q.toVector(), fresh.sample().q.toVector()) << t;
@@ -78,12 +77,12 @@ TEST(PlatformRun, TheFrameAtTimeTIsAFreshRunToT) {
 
 TEST(PlatformRun, ScrubbingOrSwitchingThePlatformKeepsTheRun) {
   AppState s = preset("platform-pitch-over");
-  const std::shared_ptr<const PlatformRun> first = lab().runOf(s.platform);
-  s.platform.time = 3.0;
-  s.platform.view = PlatformView::Four;
-  EXPECT_EQ(lab().runOf(s.platform), first);
-  s.platform.servoLimitDegPerS = 10.0;
-  EXPECT_NE(lab().runOf(s.platform), first);
+  const std::shared_ptr<const PlatformRun> first = lab().runOf(s.section<PlatformState>());
+  s.section<PlatformState>().time = 3.0;
+  s.section<PlatformState>().view = PlatformView::Four;
+  EXPECT_EQ(lab().runOf(s.section<PlatformState>()), first);
+  s.section<PlatformState>().servoLimitDegPerS = 10.0;
+  EXPECT_NE(lab().runOf(s.section<PlatformState>()), first);
 }
 
 TEST(PlatformPresets, PitchOverHasTheThreeGimbalsInLampAndTheFourCalm) {
@@ -95,7 +94,7 @@ TEST(PlatformPresets, PitchOverHasTheThreeGimbalsInLampAndTheFourCalm) {
   // Over the whole run the three gimbals need over 300°/s; the four, no more than the outer
   // roll's limit, with the inner roll within 6° of its null.
   EXPECT_GT(run.largestThreeRateDeg.back(), 300.0);
-  EXPECT_LE(run.largestFourRateDeg.back(), s.platform.servoLimitDegPerS + 1.0);
+  EXPECT_LE(run.largestFourRateDeg.back(), s.section<PlatformState>().servoLimitDegPerS + 1.0);
   for (double ir : run.fourDeg[2]) ASSERT_LT(std::abs(ir), 6.0);
 }
 
@@ -125,7 +124,7 @@ TEST(PlatformScene, AtLockTheOuterAxleLinesUpWithTheAzimuthAxleInMagenta) {
   }
   ASSERT_EQ(magenta.size(), 2u);
   EXPECT_GT(std::abs(magenta[0].dot(magenta[1])), 1.0f - 1e-6f);
-  s.platform.time = 8.0;  // off lock: no magenta
+  s.section<PlatformState>().time = 8.0;  // off lock: no magenta
   const scene::Scene regular = lab().view(s)->scene(lab().cameraFor(s, 16.0f / 9));
   for (const scene::LineBatch& b : regular.lines) {
     if (b.tag == kTagAxle) {
@@ -136,9 +135,9 @@ TEST(PlatformScene, AtLockTheOuterAxleLinesUpWithTheAzimuthAxleInMagenta) {
 
 TEST(PlatformScene, TheClusterStaysFixedAndTheRingsMoveWithTime) {
   AppState s = preset("platform-pitch-over");
-  s.platform.view = PlatformView::Four;
+  s.section<PlatformState>().view = PlatformView::Four;
   const auto axleAt = [&](double t) {
-    s.platform.time = t;
+    s.section<PlatformState>().time = t;
     return *firstAxle(lab().view(s)->scene(lab().cameraFor(s, 16.0f / 9)));
   };
   // The innermost axle is the cluster's z at every time; the cluster's box stays unturned.
@@ -148,15 +147,15 @@ TEST(PlatformScene, TheClusterStaysFixedAndTheRingsMoveWithTime) {
                     .normalized()
                     .isApprox(Eigen::Vector3f::UnitZ(), 1e-6f));
   }
-  s.platform.time = 0.0;
+  s.section<PlatformState>().time = 0.0;
   const scene::Scene start = lab().view(s)->scene(lab().cameraFor(s, 16.0f / 9));
-  s.platform.time = 9.0;
+  s.section<PlatformState>().time = 9.0;
   const scene::Scene later = lab().view(s)->scene(lab().cameraFor(s, 16.0f / 9));
   EXPECT_TRUE(start.meshes.front().model.isIdentity());
   EXPECT_TRUE(later.meshes.front().model.isIdentity());
   EXPECT_FALSE(start.meshes[2].model.isApprox(later.meshes[2].model, 1e-3f));
   EXPECT_EQ(start.meshes.size(), 5u);  // cluster, three rings, the vehicle
-  s.platform.view = PlatformView::Three;
+  s.section<PlatformState>().view = PlatformView::Three;
   EXPECT_EQ(lab().view(s)->scene(lab().cameraFor(s, 16.0f / 9)).meshes.size(), 4u);
 }
 
@@ -167,33 +166,33 @@ AppState setUpStep(const std::string& title) {
   for (LessonStep& step : owner.lessonSteps()) {
     if (step.title == title) step.setUp(s);
   }
-  EXPECT_EQ(s.lab, LabKind::Platform) << "no step " << title;
+  EXPECT_EQ(s.lab, "platform") << "no step " << title;
   EXPECT_NO_THROW(validateState(s));
   return s;
 }
 
 TEST(PlatformLessons, ASlowOuterRollLetsTheInnerRollDriftAndAFastOneHoldsIt) {
   AppState s = setUpStep("A slow outer roll");
-  EXPECT_EQ(s.platform.path, PlatformPath::BarrelRoll);
+  EXPECT_EQ(s.section<PlatformState>().path, PlatformPath::BarrelRoll);
   const auto largestInnerRoll = [](const PlatformRun& run) {
     double largest = 0.0;
     for (double v : run.fourDeg[2]) largest = std::max(largest, std::abs(v));
     return largest;
   };
-  EXPECT_GT(largestInnerRoll(*lab().runOf(s.platform)), 15.0);
-  s.platform.servoLimitDegPerS = 360.0;
-  EXPECT_LT(largestInnerRoll(*lab().runOf(s.platform)), 1.0);
+  EXPECT_GT(largestInnerRoll(*lab().runOf(s.section<PlatformState>())), 15.0);
+  s.section<PlatformState>().servoLimitDegPerS = 360.0;
+  EXPECT_LT(largestInnerRoll(*lab().runOf(s.section<PlatformState>())), 1.0);
 }
 
 TEST(PlatformPlay, RunsTheTimeAtWallClockSpeedAndStopsAtTheEnd) {
   PlatformLab player;
   AppState s = preset("platform-pitch-over");
-  s.platform.time = 0.0;
+  s.section<PlatformState>().time = 0.0;
   player.setPlaying(s, true);
   player.step(s, 2.5, {});
-  EXPECT_EQ(s.platform.time, 2.5);
+  EXPECT_EQ(s.section<PlatformState>().time, 2.5);
   player.step(s, 100.0, {});
-  EXPECT_EQ(s.platform.time, s.platform.duration);
+  EXPECT_EQ(s.section<PlatformState>().time, s.section<PlatformState>().duration);
   EXPECT_FALSE(player.playing());
 }
 

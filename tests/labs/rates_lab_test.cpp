@@ -8,6 +8,7 @@
 
 #include "labs/gimbal/gimbal_scene.hpp"
 #include "labs/rates/rates_scene.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "labs/registry.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
@@ -36,7 +37,7 @@ void expectSameBits(const RateSample& a, const RateSample& b) {
 
 TEST(RatesRun, TheSampleAtAnyTimeIsTheFreshSimulationToThatStep) {
   for (const char* name : {"rates-near-lock", "rates-regular"}) {
-    const RatesState s = preset(name).rates;
+    const RatesState s = preset(name).section<RatesState>();
     const RatesRun run(s);
     for (double t : {0.0, 0.013, 1.0, 2.0, 3.337, 9.99, 10.0}) {
       const RateComparison settings = comparisonOf(s);
@@ -46,7 +47,7 @@ TEST(RatesRun, TheSampleAtAnyTimeIsTheFreshSimulationToThatStep) {
 }
 
 TEST(RatesRun, SeriesHoldTheReferenceAndTheLargestRatesOfEachStride) {
-  RatesState s = preset("rates-near-lock").rates;
+  RatesState s = preset("rates-near-lock").section<RatesState>();
   s.stepSeconds = 0.001;  // 10,000 steps: several steps per plot point
   const RatesRun run(s);
   const RatesRun::Series& series = run.series();
@@ -72,22 +73,24 @@ TEST(RatesRun, SeriesHoldTheReferenceAndTheLargestRatesOfEachStride) {
 TEST(RatesLab, NearLockTheEulerIntegrationGoesWrongAndFarFromLockAllThreeAgree) {
   const RatesLab lab;
   const AppState near = preset("rates-near-lock");
-  const RateSample after = lab.runOf(near.rates)->sampleAt(near.rates.timeSeconds);
-  EXPECT_GT(near.rates.timeSeconds, 1.0);  // shown after the pass at t = 1 s
-  EXPECT_GT(after.errEulerDeg, 2.0);       // a visible drift
+  const RateSample after =
+      lab.runOf(near.section<RatesState>())->sampleAt(near.section<RatesState>().timeSeconds);
+  EXPECT_GT(near.section<RatesState>().timeSeconds, 1.0);  // shown after the pass at t = 1 s
+  EXPECT_GT(after.errEulerDeg, 2.0);                       // a visible drift
   EXPECT_LT(after.errRk4Deg, 1e-6);
-  const RateSample before = lab.runOf(near.rates)->sampleAt(0.5);
+  const RateSample before = lab.runOf(near.section<RatesState>())->sampleAt(0.5);
   EXPECT_LT(before.errEulerDeg, 1e-3);
 
   const AppState regular = preset("rates-regular");
-  const RateSample r = lab.runOf(regular.rates)->sampleAt(regular.rates.timeSeconds);
+  const RateSample r =
+      lab.runOf(regular.section<RatesState>())->sampleAt(regular.section<RatesState>().timeSeconds);
   EXPECT_LT(r.errEulerDeg, 1e-6);
   EXPECT_LT(r.errRk4Deg, 1e-6);
-  EXPECT_TRUE(lab.runOf(regular.rates)->nearLock().empty());
+  EXPECT_TRUE(lab.runOf(regular.section<RatesState>())->nearLock().empty());
 }
 
 TEST(RatesLab, GhostsAppearOnlyWhereAnIntegrationHasDriftedVisibly) {
-  const Lab& lab = registry().of(LabKind::Rates);
+  const Lab& lab = registry().of("rates");
   const auto tags = [&](const AppState& s) {
     std::vector<std::string> found;
     for (const scene::LineBatch& b : lab.view(s)->scene(lab.cameraFor(s, 16.0f / 9)).lines) {
@@ -98,19 +101,20 @@ TEST(RatesLab, GhostsAppearOnlyWhereAnIntegrationHasDriftedVisibly) {
   EXPECT_EQ(tags(preset("rates-near-lock")), std::vector<std::string>{kTagGhostEuler});
   EXPECT_TRUE(tags(preset("rates-regular")).empty());
   AppState early = preset("rates-near-lock");
-  early.rates.timeSeconds = 0.5;
+  early.section<RatesState>().timeSeconds = 0.5;
   EXPECT_TRUE(tags(early).empty());
 }
 
 TEST(RatesLab, TheNoseTrailEndsAtTheReferencesNose) {
-  const Lab& lab = registry().of(LabKind::Rates);
+  const Lab& lab = registry().of("rates");
   const AppState s = preset("rates-regular");
   const scene::Scene scene = lab.view(s)->scene(lab.cameraFor(s, 16.0f / 9));
   const auto trail = std::find_if(scene.lines.begin(), scene.lines.end(),
                                   [](const scene::LineBatch& b) { return b.tag == kTagNoseTrail; });
   ASSERT_NE(trail, scene.lines.end());
   ASSERT_GE(trail->vertices.size(), 2u);
-  const RateSample x = RatesRun(s.rates).sampleAt(s.rates.timeSeconds);
+  const RateSample x =
+      RatesRun(s.section<RatesState>()).sampleAt(s.section<RatesState>().timeSeconds);
   const Eigen::Vector3f end = trail->vertices.back().position - gimbal_lab::kGimbalCenter;
   EXPECT_GT(end.normalized().dot(x.reference.toActive().col(0).cast<float>()), 0.99999f);
 }
@@ -118,16 +122,16 @@ TEST(RatesLab, TheNoseTrailEndsAtTheReferencesNose) {
 TEST(RatesLab, PlayRunsTheTimeAtItsSpeedAndStopsAtTheEnd) {
   RatesLab lab;
   AppState s = preset("rates-regular");
-  s.rates.timeSeconds = 1.0;
-  s.rates.speed = 2.0;
+  s.section<RatesState>().timeSeconds = 1.0;
+  s.section<RatesState>().speed = 2.0;
   lab.setPlaying(s, true);
   lab.step(s, 0.5, {});
-  EXPECT_DOUBLE_EQ(s.rates.timeSeconds, 2.0);
+  EXPECT_DOUBLE_EQ(s.section<RatesState>().timeSeconds, 2.0);
   lab.step(s, 100.0, {});
-  EXPECT_EQ(s.rates.timeSeconds, s.rates.durationSeconds);
+  EXPECT_EQ(s.section<RatesState>().timeSeconds, s.section<RatesState>().durationSeconds);
   EXPECT_FALSE(lab.playing());
   lab.setPlaying(s, true);  // at the end, play starts the run again
-  EXPECT_EQ(s.rates.timeSeconds, 0.0);
+  EXPECT_EQ(s.section<RatesState>().timeSeconds, 0.0);
 }
 
 TEST(RatesLab, BadValuesInTheSectionAreNamed) {

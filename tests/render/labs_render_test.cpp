@@ -41,7 +41,7 @@ TEST(EveryLab, RendersItsSceneAndPanelsHeadless) {
   std::vector<render::Image> images;
   for (const auto& lab : registry().all()) {
     AppState s;
-    s.lab = lab->kind();
+    s.lab = lab->name();
     images.push_back(renderLab(*renderer, s));
     ASSERT_EQ(images.back().width, 320) << lab->name();
     // A picture, not a cleared framebuffer: sky, models, lines and text.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/euler.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "scene/models.hpp"
 #include "scene_queries.hpp"
 
@@ -20,11 +21,11 @@ using testing::sceneOf;
 
 AppState gimbal(const std::string& sequence, double a, double b, double c) {
   AppState s;
-  s.lab = LabKind::Gimbal;
-  s.gimbal.sequence = *EulerSequence::parse(sequence);
-  s.gimbal.alphaDeg = a;
-  s.gimbal.betaDeg = b;
-  s.gimbal.gammaDeg = c;
+  s.lab = "gimbal";
+  s.section<GimbalState>().sequence = *EulerSequence::parse(sequence);
+  s.section<GimbalState>().alphaDeg = a;
+  s.section<GimbalState>().betaDeg = b;
+  s.section<GimbalState>().gammaDeg = c;
   return s;
 }
 
@@ -126,7 +127,7 @@ TEST(GimbalScene, HighlightAppearsExactlyAtLock) {
     }
   }
   AppState gunner;
-  gunner.lab = LabKind::Gunner;
+  gunner.lab = "gunner";
   EXPECT_FALSE(hasHighlight(sceneOf(gunner)));
 }
 
@@ -180,7 +181,7 @@ TEST(GimbalScene, ProperEulerRingsOnTheSameAxisStillLookApartAndTheLabelsNameThe
 }
 
 TEST(GimbalScene, ALessonCanKeepBackWhatTheLockDetermines) {
-  const GimbalModel m = GimbalModel::of(gimbal("ZYX", 40, -90, 15).gimbal);
+  const GimbalModel m = GimbalModel::of(gimbal("ZYX", 40, -90, 15).section<GimbalState>());
   const Camera camera = autoCamera(16.0f / 9);
   EXPECT_NE(labelContaining(buildScene(m, camera), "is determined"), nullptr);
   EXPECT_EQ(labelContaining(buildScene(m, camera, false), "is determined"), nullptr);

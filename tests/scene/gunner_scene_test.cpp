@@ -6,6 +6,7 @@
 
 #include "core/euler.hpp"
 #include "core/mount.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "render/camera.hpp"
 #include "scene/models.hpp"
 #include "scene_queries.hpp"
@@ -21,9 +22,9 @@ using testing::sceneOf;
 
 AppState gunner(double azimuthDeg, double elevationDeg) {
   AppState s;
-  s.lab = LabKind::Gunner;
-  s.gunner.azimuthDeg = azimuthDeg;
-  s.gunner.elevationDeg = elevationDeg;
+  s.lab = "gunner";
+  s.section<GunnerState>().azimuthDeg = azimuthDeg;
+  s.section<GunnerState>().elevationDeg = elevationDeg;
   return s;
 }
 
@@ -161,8 +162,8 @@ TEST(GunnerScene, SkyGridConvergesAtTheZenithOfTheHemisphere) {
 
 TEST(GunnerScene, TargetPlaneFliesAlongItsAzimuthAndElevation) {
   AppState s = gunner(30, 25);
-  s.gunner.target.azimuthDeg = 100;
-  s.gunner.target.elevationDeg = 40;
+  s.section<GunnerState>().target.azimuthDeg = 100;
+  s.section<GunnerState>().target.elevationDeg = 40;
   const Scene withTarget = sceneOf(s);
   const auto enemy = instancesOf(withTarget, models().enemy.get());
   ASSERT_EQ(enemy.size(), 1u);
@@ -170,12 +171,12 @@ TEST(GunnerScene, TargetPlaneFliesAlongItsAzimuthAndElevation) {
   EXPECT_TRUE(((where - kMountPosition).normalized()).isApprox(expectedSight(100, 40), 1e-5f));
   EXPECT_NE(labelContaining(withTarget, "target"), nullptr);
 
-  s.gunner.target.show = false;
+  s.section<GunnerState>().target.show = false;
   EXPECT_TRUE(instancesOf(sceneOf(s), models().enemy.get()).empty());
 }
 
 TEST(GunnerScene, DuringAPassTheTargetSaysHowWellTheGunHoldsIt) {
-  const GunnerState s = gunner(30, 25).gunner;
+  const GunnerState s = gunner(30, 25).section<GunnerState>();
   const scene::Camera camera = autoCamera(s, 16.0f / 9);
   EXPECT_NE(labelContaining(buildScene(s, camera, AimFeedback{0.4, false}), "on target"), nullptr);
   EXPECT_NE(labelContaining(buildScene(s, camera, AimFeedback{2.34, false}), "off by 2.3°"),
@@ -191,7 +192,8 @@ TEST(GunnerScene, LabelsNameTheAxesAndTheCameraFollowsTheFlag) {
   for (const char* text : {"azimuth axis", "elevation axis", "line of sight"}) {
     EXPECT_NE(labelContaining(automatic, text), nullptr) << text;
   }
-  EXPECT_TRUE(automatic.camera.eye.isApprox(labs::gunner::autoCamera(s.gunner, 16.0f / 9).eye));
+  EXPECT_TRUE(automatic.camera.eye.isApprox(
+      labs::gunner::autoCamera(s.section<GunnerState>(), 16.0f / 9).eye));
   // The auto camera sees the pivot and the zenith in front of it.
   const Eigen::Vector3f forward = (automatic.camera.target - automatic.camera.eye).normalized();
   for (const Eigen::Vector3f& p :
@@ -234,10 +236,10 @@ TEST(GunnerScene, TheAutoCameraShowsTheWholeSubjectAndTheGunLargeAtEveryAspect) 
        {std::pair{594.0f / 768.0f, 0.09f}, {780.0f / 720.0f, 0.11f}, {1420.0f / 1080.0f, 0.11f}}) {
     for (const auto& [az, el] : kAims) {
       AppState s = gunner(az, el);
-      s.gunner.target.azimuthDeg = az + 10;
-      s.gunner.target.elevationDeg = std::min(el + 5, 90.0);
-      const Camera camera = labs::registry().of(LabKind::Gunner).cameraFor(s, aspect);
-      const Scene scene = labs::registry().of(LabKind::Gunner).view(s)->scene(camera);
+      s.section<GunnerState>().target.azimuthDeg = az + 10;
+      s.section<GunnerState>().target.elevationDeg = std::min(el + 5, 90.0);
+      const Camera camera = labs::registry().of("gunner").cameraFor(s, aspect);
+      const Scene scene = labs::registry().of("gunner").view(s)->scene(camera);
       std::vector<Eigen::Vector3f> everything;
       for (const MeshInstance& m : scene.meshes) {
         const std::vector<Eigen::Vector3f> v = worldVertices(m);

@@ -6,6 +6,8 @@
 #include <imgui.h>
 
 #include "bare_imgui.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
+#include "labs/gunner/gunner_state.hpp"
 
 namespace gimbal::labs {
 namespace {
@@ -40,19 +42,19 @@ const ImVec4 kAmber{1.00f, 0.72f, 0.20f, 1.0f};
 
 AppState gunner(double elevation) {
   AppState s;
-  s.lab = LabKind::Gunner;
-  s.gunner.elevationDeg = elevation;
+  s.lab = "gunner";
+  s.section<GunnerState>().elevationDeg = elevation;
   return s;
 }
 
 AppState gimbal(double beta, bool passive = false) {
   AppState s;
-  s.lab = LabKind::Gimbal;
-  s.gimbal.sequence = *EulerSequence::parse("ZYX");
-  s.gimbal.alphaDeg = 40;
-  s.gimbal.betaDeg = beta;
-  s.gimbal.gammaDeg = 15;
-  s.gimbal.passive = passive;
+  s.lab = "gimbal";
+  s.section<GimbalState>().sequence = *EulerSequence::parse("ZYX");
+  s.section<GimbalState>().alphaDeg = 40;
+  s.section<GimbalState>().betaDeg = beta;
+  s.section<GimbalState>().gammaDeg = 15;
+  s.section<GimbalState>().passive = passive;
   return s;
 }
 

@@ -11,6 +11,8 @@
 #include <random>
 
 #include "files/atomic_file.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "state/state_json.hpp"
 #include "text/printable.hpp"
 
@@ -21,17 +23,17 @@ namespace fs = std::filesystem;
 
 AppState sample() {
   AppState s;
-  s.lab = LabKind::Gimbal;
-  s.gunner.azimuthDeg = -12.5;
-  s.gunner.elevationDeg = 80;
-  s.gunner.target.show = false;
-  s.gunner.target.azimuthDeg = 100;
-  s.gunner.target.elevationDeg = -5;
-  s.gimbal.sequence = *EulerSequence::parse("zxz");
-  s.gimbal.alphaDeg = 40;
-  s.gimbal.betaDeg = 90;
-  s.gimbal.gammaDeg = 15;
-  s.gimbal.passive = true;
+  s.lab = "gimbal";
+  s.section<GunnerState>().azimuthDeg = -12.5;
+  s.section<GunnerState>().elevationDeg = 80;
+  s.section<GunnerState>().target.show = false;
+  s.section<GunnerState>().target.azimuthDeg = 100;
+  s.section<GunnerState>().target.elevationDeg = -5;
+  s.section<GimbalState>().sequence = *EulerSequence::parse("zxz");
+  s.section<GimbalState>().alphaDeg = 40;
+  s.section<GimbalState>().betaDeg = 90;
+  s.section<GimbalState>().gammaDeg = 15;
+  s.section<GimbalState>().passive = true;
   scene::Camera camera;
   camera.eye = {1, 2, 3};
   camera.target = {0, 0, 0.5f};
@@ -42,17 +44,18 @@ AppState sample() {
 }
 
 void expectSame(const AppState& a, const AppState& b) {
-  EXPECT_EQ(a.lab, b.lab);
-  EXPECT_EQ(a.gunner.azimuthDeg, b.gunner.azimuthDeg);
-  EXPECT_EQ(a.gunner.elevationDeg, b.gunner.elevationDeg);
-  EXPECT_EQ(a.gunner.target.show, b.gunner.target.show);
-  EXPECT_EQ(a.gunner.target.azimuthDeg, b.gunner.target.azimuthDeg);
-  EXPECT_EQ(a.gunner.target.elevationDeg, b.gunner.target.elevationDeg);
-  EXPECT_EQ(a.gimbal.sequence.name(), b.gimbal.sequence.name());
-  EXPECT_EQ(a.gimbal.alphaDeg, b.gimbal.alphaDeg);
-  EXPECT_EQ(a.gimbal.betaDeg, b.gimbal.betaDeg);
-  EXPECT_EQ(a.gimbal.gammaDeg, b.gimbal.gammaDeg);
-  EXPECT_EQ(a.gimbal.passive, b.gimbal.passive);
+  EXPECT_STREQ(labName(a.lab), labName(b.lab));  // "" stands for the first lab
+  EXPECT_EQ(a.section<GunnerState>().azimuthDeg, b.section<GunnerState>().azimuthDeg);
+  EXPECT_EQ(a.section<GunnerState>().elevationDeg, b.section<GunnerState>().elevationDeg);
+  EXPECT_EQ(a.section<GunnerState>().target.show, b.section<GunnerState>().target.show);
+  EXPECT_EQ(a.section<GunnerState>().target.azimuthDeg, b.section<GunnerState>().target.azimuthDeg);
+  EXPECT_EQ(a.section<GunnerState>().target.elevationDeg,
+            b.section<GunnerState>().target.elevationDeg);
+  EXPECT_EQ(a.section<GimbalState>().sequence.name(), b.section<GimbalState>().sequence.name());
+  EXPECT_EQ(a.section<GimbalState>().alphaDeg, b.section<GimbalState>().alphaDeg);
+  EXPECT_EQ(a.section<GimbalState>().betaDeg, b.section<GimbalState>().betaDeg);
+  EXPECT_EQ(a.section<GimbalState>().gammaDeg, b.section<GimbalState>().gammaDeg);
+  EXPECT_EQ(a.section<GimbalState>().passive, b.section<GimbalState>().passive);
   EXPECT_EQ(a.camera.has_value(), b.camera.has_value());
   if (a.camera && b.camera) {  // an automatic camera is placed by the lab; it has no fields
     EXPECT_EQ(a.camera->eye, b.camera->eye);
@@ -82,9 +85,9 @@ TEST(StateJson, RoundTripsEveryField) {
 TEST(StateJson, MissingKeysKeepTheBase) {
   const AppState base = sample();
   const AppState s = stateFromJson(R"({"gunner": {"elevation": 25}})", base);
-  EXPECT_EQ(s.gunner.elevationDeg, 25);
-  EXPECT_EQ(s.gunner.azimuthDeg, base.gunner.azimuthDeg);
-  EXPECT_EQ(s.gimbal.sequence.name(), base.gimbal.sequence.name());
+  EXPECT_EQ(s.section<GunnerState>().elevationDeg, 25);
+  EXPECT_EQ(s.section<GunnerState>().azimuthDeg, base.section<GunnerState>().azimuthDeg);
+  EXPECT_EQ(s.section<GimbalState>().sequence.name(), base.section<GimbalState>().sequence.name());
 }
 
 TEST(StateJson, SyntaxErrorsGiveLineAndColumn) {
@@ -251,17 +254,18 @@ TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
   int valid = 0;
   for (int i = 0; i < 20000; ++i) {
     AppState s;
-    s.lab = random() % 2 ? LabKind::Gunner : LabKind::Gimbal;
-    s.gunner.azimuthDeg = angle(json_fields::kMaxAngleDegrees);
-    s.gunner.elevationDeg = angle(90);
-    s.gunner.target.show = random() % 2;
-    s.gunner.target.azimuthDeg = angle(json_fields::kMaxAngleDegrees);
-    s.gunner.target.elevationDeg = angle(90);
-    s.gimbal.sequence = *EulerSequence::parse(sequences[random() % sequences.size()]);
-    s.gimbal.alphaDeg = angle(json_fields::kMaxAngleDegrees);
-    s.gimbal.betaDeg = angle(json_fields::kMaxAngleDegrees);
-    s.gimbal.gammaDeg = angle(json_fields::kMaxAngleDegrees);
-    s.gimbal.passive = random() % 2;
+    s.lab = random() % 2 ? "gunner" : "gimbal";
+    s.section<GunnerState>().azimuthDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GunnerState>().elevationDeg = angle(90);
+    s.section<GunnerState>().target.show = random() % 2;
+    s.section<GunnerState>().target.azimuthDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GunnerState>().target.elevationDeg = angle(90);
+    s.section<GimbalState>().sequence =
+        *EulerSequence::parse(sequences[random() % sequences.size()]);
+    s.section<GimbalState>().alphaDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GimbalState>().betaDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GimbalState>().gammaDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GimbalState>().passive = random() % 2;
     if (random() % 3) {
       scene::Camera c;
       for (int k = 0; k < 3; ++k) {

@@ -15,6 +15,7 @@
 
 #include "app_process.hpp"
 #include "image_compare.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "run_command.hpp"
 #include "screen_grab.hpp"
 #include "state/state_json.hpp"
@@ -261,8 +262,8 @@ TEST_F(WindowX11, DraggingTheElevationSliderMovesTheGunAndTheDofReadout) {
   // The slider set e = 90° (it clamps at its end), the typed entry a = −47.5°, in the file
   // the app saved.
   const AppState saved = loadStateFile(path("state.json"), AppState{});
-  EXPECT_EQ(saved.gunner.elevationDeg, 90.0);
-  EXPECT_EQ(saved.gunner.azimuthDeg, -47.5);
+  EXPECT_EQ(saved.section<GunnerState>().elevationDeg, 90.0);
+  EXPECT_EQ(saved.section<GunnerState>().azimuthDeg, -47.5);
 
   // Before and after the drag are exactly what snapshot draws at 25° and 90°.
   test::writeText(path("at25.json"), gunnerState(25));
@@ -308,7 +309,8 @@ TEST_F(WindowX11, CtrlClickEntryEndsOnAQuickEnterEveryTimeAndTheKeysWorkAfterIt)
     }
     ASSERT_NE(app->out().find("saved the state", before), std::string::npos)
         << "the entry of " << value << " stayed open";
-    EXPECT_EQ(loadStateFile(path("state.json"), AppState{}).gunner.azimuthDeg, std::stod(value));
+    EXPECT_EQ(loadStateFile(path("state.json"), AppState{}).section<GunnerState>().azimuthDeg,
+              std::stod(value));
   }
   quit(*app);
 }

@@ -12,6 +12,7 @@
 #include "core/euler.hpp"
 #include "core/mount.hpp"
 #include "labs/gunner/gunner_scene.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "labs/lessons.hpp"
 #include "labs/registry.hpp"
 #include "render/camera.hpp"
@@ -102,10 +103,10 @@ TEST(KeyBindings, EveryCommandHasAKeyAndEveryKeyIsInTheHelpAndTheReadme) {
 
 TEST(KeyBindings, TheDigitsSnapOnlyToTheValuesTheLabHas) {
   const labs::Labs& labs = labs::registry();
-  const labs::Lab& gunner = labs.of(LabKind::Gunner);
+  const labs::Lab& gunner = labs.of("gunner");
   EXPECT_EQ(window::describe(ui::Command::Snap3, gunner), "snap elevation to 0°, 25°, 80°, 90°");
   EXPECT_EQ(window::describe(ui::Command::Snap4, gunner), "");  // the gunner has no −90°
-  EXPECT_NE(window::describe(ui::Command::Snap4, labs.of(LabKind::Gimbal)).find("−90°"),
+  EXPECT_NE(window::describe(ui::Command::Snap4, labs.of("gimbal")).find("−90°"),
             std::string::npos);
 }
 

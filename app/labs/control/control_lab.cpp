@@ -8,6 +8,7 @@
 #include "labs/camera_presets.hpp"
 #include "labs/control/control_panel.hpp"
 #include "labs/control/control_scene.hpp"
+#include "labs/control/control_state.hpp"
 #include "state/json_fields.hpp"
 
 namespace gimbal::labs::control {
@@ -71,7 +72,7 @@ void validateAttitude(const AxisAngleDeg& a, const std::string& where) {
 }  // namespace
 
 void ControlLab::readSection(const nlohmann::json& c, AppState& state) const {
-  ControlState& s = state.control;
+  ControlState& s = state.section<ControlState>();
   checkKeys(c, "\"control\"",
             {"inertia", "k", "kd", "start", "start_rates", "desired", "law", "h", "duration", "t",
              "compare"});
@@ -98,7 +99,7 @@ void ControlLab::readSection(const nlohmann::json& c, AppState& state) const {
 }
 
 nlohmann::ordered_json ControlLab::writeSection(const AppState& state) const {
-  const ControlState& s = state.control;
+  const ControlState& s = state.section<ControlState>();
   return {{"inertia", toArray(s.inertia)},
           {"k", s.k},
           {"kd", s.kdPerAxis ? toArray(s.kd) : Json::array({s.kd[0]})},
@@ -113,7 +114,7 @@ nlohmann::ordered_json ControlLab::writeSection(const AppState& state) const {
 }
 
 void ControlLab::validate(const AppState& state) const {
-  const ControlState& s = state.control;
+  const ControlState& s = state.section<ControlState>();
   for (double v : s.inertia) {
     requireWithin(v, kMinInertia, kMaxInertia, "control.inertia");
   }
@@ -150,7 +151,7 @@ std::shared_ptr<const ControlRun> ControlLab::run(const ControlState& state, Con
 
 std::unique_ptr<LabView> ControlLab::view(const AppState& state) const {
   ControlModel m;
-  m.state = state.control;
+  m.state = state.section<ControlState>();
   m.run = run(m.state, m.state.law);
   if (m.state.compare) m.other = run(m.state, otherLaw(m.state.law));
   m.index = m.run->indexAt(m.state.t);
@@ -158,7 +159,7 @@ std::unique_ptr<LabView> ControlLab::view(const AppState& state) const {
 }
 
 void ControlLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  control::drawControls(state.control, widgets);
+  control::drawControls(state.section<ControlState>(), widgets);
 }
 
 scene::Camera ControlLab::autoCamera(const AppState&, float aspect) const {
@@ -173,21 +174,27 @@ scene::Camera ControlLab::presetCamera(CameraView view, const AppState& state, f
 
 const std::vector<Parameter>& ControlLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.control.t; }, 0.0, kMaxDuration},
+      {"time", "t", [](AppState& s) -> double& { return s.section<ControlState>().t; }, 0.0,
+       kMaxDuration},
   };
   return list;
 }
 
 std::vector<LabKey> ControlLab::keys() {
-  std::vector<LabKey> keys =
-      timeStepKeys([](AppState& s) -> double& { return s.control.t; },
-                   [](const AppState& s) { return s.control.duration; }, kTimeKeyStep);
-  keys.insert(keys.end(), {
-                              {'S', false, "S", "law: plain / sign(η_e)",
-                               [](AppState& s) { s.control.law = otherLaw(s.control.law); }},
-                              {'C', false, "C", "compare: the other law as a second ghost",
-                               [](AppState& s) { s.control.compare = !s.control.compare; }},
-                          });
+  std::vector<LabKey> keys = timeStepKeys(
+      [](AppState& s) -> double& { return s.section<ControlState>().t; },
+      [](const AppState& s) { return s.section<ControlState>().duration; }, kTimeKeyStep);
+  keys.insert(keys.end(),
+              {
+                  {'S', false, "S", "law: plain / sign(η_e)",
+                   [](AppState& s) {
+                     s.section<ControlState>().law = otherLaw(s.section<ControlState>().law);
+                   }},
+                  {'C', false, "C", "compare: the other law as a second ghost",
+                   [](AppState& s) {
+                     s.section<ControlState>().compare = !s.section<ControlState>().compare;
+                   }},
+              });
   return keys;
 }
 

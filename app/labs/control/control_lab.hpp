@@ -31,8 +31,8 @@ class ControlView : public LabView {
 
 class ControlLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Control; }
-  const char* name() const override { return "control"; }
+  static constexpr const char* kName = "control";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Attitude control"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;
@@ -51,13 +51,14 @@ class ControlLab : public Lab {
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to the end of the run.
   void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.control.t, state.control.duration, playing);
+    player_.setPlaying(state.section<ControlState>().t, state.section<ControlState>().duration,
+                       playing);
   }
   bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
   void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.control.t, state.control.duration, dt);
+    player_.step(state.section<ControlState>().t, state.section<ControlState>().duration, dt);
   }
   void stop() override { player_.stop(); }
 

@@ -8,6 +8,7 @@
 #include "labs/control/control_lab.hpp"
 #include "labs/control/control_panel.hpp"
 #include "labs/control/control_scene.hpp"
+#include "labs/control/control_state.hpp"
 
 namespace gimbal::labs::control {
 
@@ -20,10 +21,10 @@ constexpr double kSettledDeg = 1.0;
 
 // §5's example (the state's defaults), shown from the start.
 ControlState& exampleAt(AppState& s) {
-  s.lab = LabKind::Control;
+  s.lab = ControlLab::kName;
   s.camera.reset();
-  s.control = ControlState{};
-  return s.control;
+  s.section<ControlState>() = ControlState{};
+  return s.section<ControlState>();
 }
 
 // "12.3 s", or "not within the run".
@@ -132,7 +133,8 @@ std::vector<LessonStep> ControlLab::lessonSteps() {
        "The body starts 350° about z from the desired attitude. How far does the plain law turn "
        "it? And with sign(η_e)? Press Space to play; the orange ghost is the other law.",
        [](AppState& s) { exampleAt(s).compare = true; }, nullptr,
-       [this](const AppState& s, const LabView&) { turnAnswer(*this, s.control); }, kWholeTurn},
+       [this](const AppState& s, const LabView&) { turnAnswer(*this, s.section<ControlState>()); },
+       kWholeTurn},
       {"Attitude control", "A small K_d",
        "Set K_d small with the slider below. What happens to dV/dt, and to the time to settle?",
        [](AppState& s) {
@@ -141,8 +143,10 @@ std::vector<LessonStep> ControlLab::lessonSteps() {
          c.kd.fill(0.3);
          c.duration = 60.0;
        },
-       [](AppState& s) { return dampingSlider(s.control); },
-       [this](const AppState& s, const LabView&) { dampingAnswer(*this, s.control); }},
+       [](AppState& s) { return dampingSlider(s.section<ControlState>()); },
+       [this](const AppState& s, const LabView&) {
+         dampingAnswer(*this, s.section<ControlState>());
+       }},
   };
 }
 

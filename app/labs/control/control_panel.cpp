@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "labs/control/control_state.hpp"
 #include "ui/plot.hpp"
 
 namespace gimbal::labs::control {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "labs/control/control_state.hpp"
+
 namespace gimbal::labs::control {
 
 namespace {

@@ -7,6 +7,7 @@
 #include "labs/camera_presets.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_scene.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/sweep.hpp"
 #include "state/json_fields.hpp"
 #include "text/printable.hpp"
@@ -32,7 +33,7 @@ EulerSequence stepSequence(const EulerSequence& seq, int step) {
 }  // namespace
 
 void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
-  GimbalState& s = state.gimbal;
+  GimbalState& s = state.section<GimbalState>();
   checkKeys(g, "\"gimbal\"", {"sequence", "angles", "passive"});
   if (g.contains("sequence")) s.sequence = readSequence(g["sequence"], "gimbal.sequence");
   if (g.contains("angles")) {
@@ -46,14 +47,14 @@ void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
 }
 
 nlohmann::ordered_json GimbalLab::writeSection(const AppState& state) const {
-  const GimbalState& s = state.gimbal;
+  const GimbalState& s = state.section<GimbalState>();
   return {{"sequence", s.sequence.name()},
           {"angles", {s.alphaDeg, s.betaDeg, s.gammaDeg}},
           {"passive", s.passive}};
 }
 
 void GimbalLab::validate(const AppState& state) const {
-  const GimbalState& s = state.gimbal;
+  const GimbalState& s = state.section<GimbalState>();
   for (double v : {s.alphaDeg, s.betaDeg, s.gammaDeg}) checkAngle(v, "gimbal.angles");
 }
 
@@ -73,11 +74,11 @@ const GimbalModel& GimbalView::of(const LabView& view) {
 }
 
 std::unique_ptr<LabView> GimbalLab::view(const AppState& state) const {
-  return std::make_unique<GimbalView>(state.gimbal, concealed());
+  return std::make_unique<GimbalView>(state.section<GimbalState>(), concealed());
 }
 
 void GimbalLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  gimbal_lab::drawControls(state.gimbal, widgets);
+  gimbal_lab::drawControls(state.section<GimbalState>(), widgets);
 }
 
 scene::Camera GimbalLab::autoCamera(const AppState&, float aspect) const {
@@ -92,9 +93,9 @@ scene::Camera GimbalLab::presetCamera(CameraView view, const AppState& state, fl
 
 const std::vector<Parameter>& GimbalLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"alpha", "α", [](AppState& s) -> double& { return s.gimbal.alphaDeg; }},
-      {"beta", "β", [](AppState& s) -> double& { return s.gimbal.betaDeg; }},
-      {"gamma", "γ", [](AppState& s) -> double& { return s.gimbal.gammaDeg; }},
+      {"alpha", "α", [](AppState& s) -> double& { return s.section<GimbalState>().alphaDeg; }},
+      {"beta", "β", [](AppState& s) -> double& { return s.section<GimbalState>().betaDeg; }},
+      {"gamma", "γ", [](AppState& s) -> double& { return s.section<GimbalState>().gammaDeg; }},
   };
   return list;
 }
@@ -111,19 +112,26 @@ KeyRoles GimbalLab::keyRoles() const {
 std::vector<LabKey> GimbalLab::keys() {
   const auto together = [](double degrees) {
     return [degrees](AppState& s) {
-      s.gimbal.alphaDeg += degrees;
-      s.gimbal.gammaDeg += degrees;
+      s.section<GimbalState>().alphaDeg += degrees;
+      s.section<GimbalState>().gammaDeg += degrees;
     };
   };
   return {
       {'S', false, "S", "next Euler sequence",
-       [](AppState& s) { s.gimbal.sequence = stepSequence(s.gimbal.sequence, 1); }},
+       [](AppState& s) {
+         s.section<GimbalState>().sequence = stepSequence(s.section<GimbalState>().sequence, 1);
+       }},
       {'S', true, "Shift+S", "previous Euler sequence",
-       [](AppState& s) { s.gimbal.sequence = stepSequence(s.gimbal.sequence, -1); }},
+       [](AppState& s) {
+         s.section<GimbalState>().sequence = stepSequence(s.section<GimbalState>().sequence, -1);
+       }},
       {'I', false, "I", "intrinsic / extrinsic, the same rotation: ZYX (α, β, γ) is xyz (γ, β, α)",
-       [](AppState& s) { switchKind(s.gimbal.sequence, s.gimbal.alphaDeg, s.gimbal.gammaDeg); }},
+       [](AppState& s) {
+         switchKind(s.section<GimbalState>().sequence, s.section<GimbalState>().alphaDeg,
+                    s.section<GimbalState>().gammaDeg);
+       }},
       {'P', false, "P", "active R / passive C = Rᵀ",
-       [](AppState& s) { s.gimbal.passive = !s.gimbal.passive; }},
+       [](AppState& s) { s.section<GimbalState>().passive = !s.section<GimbalState>().passive; }},
       {',', false, ",", "α and γ together, −5°: at β = 90° the body does not move", together(-5.0),
        true},
       {'.', false, ".", "α and γ together, +5°", together(5.0), true},
@@ -136,8 +144,9 @@ void GimbalLab::step(AppState& state, double dt, const StepInput&) {
                                                   {10, -90}, {11, -90}, {14, 0}};
   static const std::vector<SweepKey> proper = {{0, 90}, {3, 180}, {4, 180}, {7, 90},
                                                {10, 0}, {11, 0},  {14, 90}};
-  state.gimbal.betaDeg =
-      sweepValue(state.gimbal.sequence.isProperEuler() ? proper : taitBryan, sweep_.advance(dt));
+  state.section<GimbalState>().betaDeg =
+      sweepValue(state.section<GimbalState>().sequence.isProperEuler() ? proper : taitBryan,
+                 sweep_.advance(dt));
 }
 
 }  // namespace gimbal::labs::gimbal_lab

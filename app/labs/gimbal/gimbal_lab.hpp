@@ -31,8 +31,8 @@ class GimbalView : public LabView {
 
 class GimbalLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Gimbal; }
-  const char* name() const override { return "gimbal"; }
+  static constexpr const char* kName = "gimbal";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Euler gimbal"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;

@@ -11,6 +11,7 @@
 #include "labs/gimbal/gimbal_lab.hpp"
 #include "labs/gimbal/gimbal_model.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 
 namespace gimbal::labs::gimbal_lab {
 
@@ -19,13 +20,13 @@ namespace {
 using namespace gimbal::ui;
 
 void gimbalAt(AppState& s, const char* sequence, double a, double b, double c) {
-  s.lab = LabKind::Gimbal;
+  s.lab = GimbalLab::kName;
   s.camera.reset();
-  s.gimbal.sequence = *EulerSequence::parse(sequence);
-  s.gimbal.alphaDeg = a;
-  s.gimbal.betaDeg = b;
-  s.gimbal.gammaDeg = c;
-  s.gimbal.passive = false;
+  s.section<GimbalState>().sequence = *EulerSequence::parse(sequence);
+  s.section<GimbalState>().alphaDeg = a;
+  s.section<GimbalState>().betaDeg = b;
+  s.section<GimbalState>().gammaDeg = c;
+  s.section<GimbalState>().passive = false;
 }
 
 // A slider that moves α by its value and γ by `gammaSign` times it ("together": +1,
@@ -243,8 +244,8 @@ void trapsAnswer(const GimbalModel& m) {
 
 std::vector<LessonStep> GimbalLab::lessonSteps() {
   const auto pairSliders = [this](AppState& s) {
-    bool moved = pairSlider("α and γ together", s.gimbal, togetherDeg_, 1.0);
-    moved |= pairSlider("α up, γ down (opposite)", s.gimbal, oppositeDeg_, -1.0);
+    bool moved = pairSlider("α and γ together", s.section<GimbalState>(), togetherDeg_, 1.0);
+    moved |= pairSlider("α up, γ down (opposite)", s.section<GimbalState>(), oppositeDeg_, -1.0);
     return moved;
   };
   const auto lockAt = [this](double beta) {
@@ -255,7 +256,7 @@ std::vector<LessonStep> GimbalLab::lessonSteps() {
     };
   };
   const auto lock = [](const AppState& s, const LabView& v) {
-    lockAnswer(s.gimbal, GimbalView::of(v));
+    lockAnswer(s.section<GimbalState>(), GimbalView::of(v));
   };
   return {
       {"Euler angles", "β = 90°",
@@ -285,7 +286,8 @@ std::vector<LessonStep> GimbalLab::lessonSteps() {
        "which branch does the robust form take?",
        [](AppState& s) { gimbalAt(s, "ZYX", 0.0, 0.0, 180.0); },
        [](AppState& s) {
-         const EulerParams::AxisAngle turn = GimbalModel::of(s.gimbal).product.toAxisAngle();
+         const EulerParams::AxisAngle turn =
+             GimbalModel::of(s.section<GimbalState>()).product.toAxisAngle();
          ImGui::Text("as an axis and angle: axis (%.3f, %.3f, %.3f), %.1f°",
                      printable(turn.axis.x(), 3), printable(turn.axis.y(), 3),
                      printable(turn.axis.z(), 3), rad2deg(turn.angle));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "labs/gimbal/gimbal_state.hpp"
 #include "ui/widgets.hpp"
 
 namespace gimbal::labs::gimbal_lab {

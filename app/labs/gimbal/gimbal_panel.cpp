@@ -4,6 +4,7 @@
 #include <string>
 
 #include "labs/gimbal/gimbal_conventions.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "scene/draw.hpp"
 
 namespace gimbal::labs::gimbal_lab {

@@ -9,6 +9,7 @@
 #include "labs/camera_presets.hpp"
 #include "labs/gunner/gunner_panel.hpp"
 #include "labs/gunner/gunner_scene.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "labs/sweep.hpp"
 #include "state/json_fields.hpp"
 
@@ -40,7 +41,7 @@ class GunnerView : public LabView {
 }  // namespace
 
 void GunnerLab::readSection(const nlohmann::json& g, AppState& state) const {
-  GunnerState& s = state.gunner;
+  GunnerState& s = state.section<GunnerState>();
   checkKeys(g, "\"gunner\"", {"azimuth", "elevation", "target"});
   readIfPresent(g, "azimuth", "gunner", s.azimuthDeg);
   readIfPresent(g, "elevation", "gunner", s.elevationDeg);
@@ -54,7 +55,7 @@ void GunnerLab::readSection(const nlohmann::json& g, AppState& state) const {
 }
 
 nlohmann::ordered_json GunnerLab::writeSection(const AppState& state) const {
-  const GunnerState& s = state.gunner;
+  const GunnerState& s = state.section<GunnerState>();
   return {{"azimuth", s.azimuthDeg},
           {"elevation", s.elevationDeg},
           {"target",
@@ -64,7 +65,7 @@ nlohmann::ordered_json GunnerLab::writeSection(const AppState& state) const {
 }
 
 void GunnerLab::validate(const AppState& state) const {
-  const GunnerState& s = state.gunner;
+  const GunnerState& s = state.section<GunnerState>();
   checkAngle(s.azimuthDeg, "gunner.azimuth");
   checkAngle(s.elevationDeg, "gunner.elevation");
   checkAngle(s.target.azimuthDeg, "gunner.target.azimuth");
@@ -78,15 +79,15 @@ void GunnerLab::validate(const AppState& state) const {
 std::unique_ptr<LabView> GunnerLab::view(const AppState& state) const {
   std::optional<AimFeedback> feedback;
   if (exercise.set()) feedback = AimFeedback{exercise.errorDeg(), exercise.lost()};
-  return std::make_unique<GunnerView>(state.gunner, concealed(), feedback);
+  return std::make_unique<GunnerView>(state.section<GunnerState>(), concealed(), feedback);
 }
 
 void GunnerLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  gunner::drawControls(state.gunner, widgets);
+  gunner::drawControls(state.section<GunnerState>(), widgets);
 }
 
 scene::Camera GunnerLab::autoCamera(const AppState& state, float aspect) const {
-  return gunner::autoCamera(state.gunner, aspect);
+  return gunner::autoCamera(state.section<GunnerState>(), aspect);
 }
 
 std::vector<CameraPreset> GunnerLab::cameraPresets() const {
@@ -102,7 +103,7 @@ scene::Camera GunnerLab::presetCamera(CameraView view, const AppState& state, fl
   }
   // The gunner's eye: just above the barrel near the breech, along the core's line of
   // sight; "up" is the elevation direction ∂d/∂e, which stays defined at the zenith.
-  const GunnerMount mount = mountOf(state.gunner);
+  const GunnerMount mount = mountOf(state.section<GunnerState>());
   const Eigen::Vector3f d = mount.lineOfSight().cast<float>();
   const Eigen::Vector3f up = mount.jacobian().col(1).normalized().cast<float>();
   scene::Camera c = autoCamera(state, aspect);
@@ -115,9 +116,10 @@ scene::Camera GunnerLab::presetCamera(CameraView view, const AppState& state, fl
 
 const std::vector<Parameter>& GunnerLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"azimuth", "azimuth", [](AppState& s) -> double& { return s.gunner.azimuthDeg; }},
-      {"elevation", "elevation", [](AppState& s) -> double& { return s.gunner.elevationDeg; },
-       -90.0, 90.0},
+      {"azimuth", "azimuth",
+       [](AppState& s) -> double& { return s.section<GunnerState>().azimuthDeg; }},
+      {"elevation", "elevation",
+       [](AppState& s) -> double& { return s.section<GunnerState>().elevationDeg; }, -90.0, 90.0},
   };
   return list;
 }
@@ -135,7 +137,7 @@ void GunnerLab::toggleExercise(AppState& state) {
     exercise.stop();
   } else {
     stop();  // the sweep and the slide would steer the gun or the target too
-    exercise.setUp(state.gunner);
+    exercise.setUp(state.section<GunnerState>());
   }
 }
 
@@ -143,9 +145,9 @@ void GunnerLab::startSlide(AppState& state) {
   stop();
   sliding_ = true;
   slideSeconds_ = 0.0;
-  state.gunner.target.show = true;
-  state.gunner.target.azimuthDeg = state.gunner.azimuthDeg;
-  state.gunner.target.elevationDeg = state.gunner.elevationDeg;
+  state.section<GunnerState>().target.show = true;
+  state.section<GunnerState>().target.azimuthDeg = state.section<GunnerState>().azimuthDeg;
+  state.section<GunnerState>().target.elevationDeg = state.section<GunnerState>().elevationDeg;
 }
 
 void GunnerLab::setPlaying(AppState&, bool playing) {
@@ -178,7 +180,7 @@ std::vector<LabKey> GunnerLab::keys() {
 }
 
 void GunnerLab::step(AppState& state, double dt, const StepInput& input) {
-  GunnerState& s = state.gunner;
+  GunnerState& s = state.section<GunnerState>();
   if (sweep_.playing()) {
     static const std::vector<SweepKey> keys = {{0, 0}, {3, 90}, {4, 90}, {7, 0}, {8, 0}};
     s.elevationDeg = sweepValue(keys, sweep_.advance(dt));

@@ -12,8 +12,8 @@ namespace gimbal::labs::gunner {
 
 class GunnerLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Gunner; }
-  const char* name() const override { return "gunner"; }
+  static constexpr const char* kName = "gunner";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Gunner's mount"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;

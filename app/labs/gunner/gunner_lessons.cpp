@@ -7,6 +7,7 @@
 #include "core/mount.hpp"
 #include "labs/gunner/gunner_lab.hpp"
 #include "labs/gunner/gunner_panel.hpp"
+#include "labs/gunner/gunner_state.hpp"
 
 namespace gimbal::labs::gunner {
 
@@ -15,10 +16,10 @@ namespace {
 using namespace gimbal::ui;
 
 void gunnerAt(AppState& s, double elevation) {
-  s.lab = LabKind::Gunner;
+  s.lab = GunnerLab::kName;
   s.camera.reset();
-  s.gunner.azimuthDeg = 135.0;
-  s.gunner.elevationDeg = elevation;
+  s.section<GunnerState>().azimuthDeg = 135.0;
+  s.section<GunnerState>().elevationDeg = elevation;
 }
 
 void rateAnswer(const GunnerState& s, double sideways) {
@@ -56,7 +57,7 @@ void zenithAnswer(const GunnerState& s) {
 
 bool aimControls(GunnerLab& lab, AppState& state) {
   AimExercise& x = lab.exercise;
-  const GunnerState& s = state.gunner;
+  const GunnerState& s = state.section<GunnerState>();
   bool changed = false;
   bool settings = false;
   const auto slider = [&](const char* label, double& v, double min, double max,
@@ -68,7 +69,7 @@ bool aimControls(GunnerLab& lab, AppState& state) {
   slider("ring rate limit", x.settings.ringRateLimitDegPerS, 10.0, 360.0, "%.0f°/s");
   slider("highest pass", x.settings.passElevationDeg, 30.0, 90.0, "%.1f°");
   // A pass that has not started yet moves to its new start.
-  if (settings && x.set() && x.time() == 0.0) x.setUp(state.gunner);
+  if (settings && x.set() && x.time() == 0.0) x.setUp(state.section<GunnerState>());
   changed |= settings;
   const char* play = x.running() ? "pause (Space)"
                      : x.ready() ? "start pass (Space)"
@@ -77,7 +78,7 @@ bool aimControls(GunnerLab& lab, AppState& state) {
     if (x.ready()) {
       lab.setPlaying(state, !x.running());
     } else {
-      x.setUp(state.gunner);
+      x.setUp(state.section<GunnerState>());
     }
     changed = true;
   }
@@ -168,20 +169,23 @@ std::vector<LessonStep> GunnerLab::lessonSteps() {
          startSlide(s);
        },
        nullptr,
-       [this](const AppState& s, const LabView&) { rateAnswer(s.gunner, slide_.speedDegPerS); },
+       [this](const AppState& s, const LabView&) {
+         rateAnswer(s.section<GunnerState>(), slide_.speedDegPerS);
+       },
        kRateFactor},
       {"Gunner's mount", "Straight up",
        "The gun points at the zenith. How many directions can the aim still move in: how many "
        "effective DOF are there?",
        [](AppState& s) { gunnerAt(s, 90.0); }, nullptr,
-       [](const AppState& s, const LabView&) { zenithAnswer(s.gunner); }, kDofReadout},
+       [](const AppState& s, const LabView&) { zenithAnswer(s.section<GunnerState>()); },
+       kDofReadout},
       {"Gunner's mount", "Try to aim",
        "A plane will cross the sky, nearly overhead. Start the pass (Space), then keep the gun "
        "on it with the arrow keys (tap for fine aim, hold for the full rate), or drag on the "
        "sky. Where do you lose it, and why?",
        [this](AppState& s) {
          gunnerAt(s, 15.0);
-         exercise.setUp(s.gunner);
+         exercise.setUp(s.section<GunnerState>());
        },
        [this](AppState& s) { return aimControls(*this, s); },
        [this](const AppState&, const LabView&) { aimAnswer(exercise); }},

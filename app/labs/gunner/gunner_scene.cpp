@@ -9,6 +9,7 @@
 #include "core/mount.hpp"
 #include "labs/camera_presets.hpp"
 #include "labs/gunner/aim_exercise.hpp"
+#include "labs/gunner/gunner_state.hpp"
 #include "scene/draw.hpp"
 #include "scene/models.hpp"
 #include "ui/widgets.hpp"

@@ -6,6 +6,7 @@
 #include "labs/camera_presets.hpp"
 #include "labs/interpolate/interpolate_panel.hpp"
 #include "labs/interpolate/interpolate_scene.hpp"
+#include "labs/interpolate/interpolate_state.hpp"
 #include "state/json_fields.hpp"
 
 namespace gimbal::labs::interpolation {
@@ -53,7 +54,7 @@ const InterpolateModel& InterpolateView::of(const LabView& view) {
 }
 
 void InterpolateLab::readSection(const nlohmann::json& j, AppState& state) const {
-  InterpolateState& s = state.interpolate;
+  InterpolateState& s = state.section<InterpolateState>();
   checkKeys(j, "\"interpolate\"",
             {"sequence", "from", "to", "short_way", "show", "duration", "time"});
   if (j.contains("sequence")) s.sequence = readSequence(j["sequence"], "interpolate.sequence");
@@ -75,7 +76,7 @@ void InterpolateLab::readSection(const nlohmann::json& j, AppState& state) const
 }
 
 nlohmann::ordered_json InterpolateLab::writeSection(const AppState& state) const {
-  const InterpolateState& s = state.interpolate;
+  const InterpolateState& s = state.section<InterpolateState>();
   return {{"sequence", s.sequence.name()},
           {"from", toArray(s.fromDeg)},
           {"to", toArray(s.toDeg)},
@@ -86,7 +87,7 @@ nlohmann::ordered_json InterpolateLab::writeSection(const AppState& state) const
 }
 
 void InterpolateLab::validate(const AppState& state) const {
-  const InterpolateState& s = state.interpolate;
+  const InterpolateState& s = state.section<InterpolateState>();
   for (const Eigen::Vector3d* angles : {&s.fromDeg, &s.toDeg}) {
     if (!angles->allFinite() || angles->cwiseAbs().maxCoeff() > kMaxAngleDeg) {
       throw StateError("interpolate.from and interpolate.to must be within ±720°");
@@ -106,12 +107,13 @@ std::shared_ptr<const InterpolationRun> InterpolateLab::runOf(const InterpolateS
 }
 
 std::unique_ptr<LabView> InterpolateLab::view(const AppState& state) const {
-  return std::make_unique<InterpolateView>(modelOf(state.interpolate, runOf(state.interpolate)),
-                                           concealed());
+  return std::make_unique<InterpolateView>(
+      modelOf(state.section<InterpolateState>(), runOf(state.section<InterpolateState>())),
+      concealed());
 }
 
 void InterpolateLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  interpolation::drawControls(state.interpolate, widgets);
+  interpolation::drawControls(state.section<InterpolateState>(), widgets);
 }
 
 scene::Camera InterpolateLab::autoCamera(const AppState&, float aspect) const {
@@ -127,22 +129,28 @@ scene::Camera InterpolateLab::presetCamera(CameraView view, const AppState& stat
 
 const std::vector<Parameter>& InterpolateLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.interpolate.time; }, 0.0, kMaxDuration},
+      {"time", "t", [](AppState& s) -> double& { return s.section<InterpolateState>().time; }, 0.0,
+       kMaxDuration},
   };
   return list;
 }
 
 std::vector<LabKey> InterpolateLab::keys() {
-  std::vector<LabKey> keys =
-      timeStepKeys([](AppState& s) -> double& { return s.interpolate.time; },
-                   [](const AppState& s) { return s.interpolate.duration; }, kTimeKeyStep);
-  keys.insert(keys.end(),
-              {
-                  {'W', false, "W", "short way: flip q_B on / off",
-                   [](AppState& s) { s.interpolate.shortWay = !s.interpolate.shortWay; }},
-                  {'V', false, "V", "show: all / Euler / slerp / nlerp",
-                   [](AppState& s) { s.interpolate.show = nextShow(s.interpolate.show); }},
-              });
+  std::vector<LabKey> keys = timeStepKeys(
+      [](AppState& s) -> double& { return s.section<InterpolateState>().time; },
+      [](const AppState& s) { return s.section<InterpolateState>().duration; }, kTimeKeyStep);
+  keys.insert(keys.end(), {
+                              {'W', false, "W", "short way: flip q_B on / off",
+                               [](AppState& s) {
+                                 s.section<InterpolateState>().shortWay =
+                                     !s.section<InterpolateState>().shortWay;
+                               }},
+                              {'V', false, "V", "show: all / Euler / slerp / nlerp",
+                               [](AppState& s) {
+                                 s.section<InterpolateState>().show =
+                                     nextShow(s.section<InterpolateState>().show);
+                               }},
+                          });
   return keys;
 }
 

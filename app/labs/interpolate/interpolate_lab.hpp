@@ -30,8 +30,8 @@ class InterpolateView : public LabView {
 
 class InterpolateLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Interpolate; }
-  const char* name() const override { return "interpolate"; }
+  static constexpr const char* kName = "interpolate";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Interpolation"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;
@@ -50,7 +50,8 @@ class InterpolateLab : public Lab {
   std::vector<LabKey> keys() override;
   // Plays the paths at wall-clock speed, from the time shown to B.
   void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.interpolate.time, state.interpolate.duration, playing);
+    player_.setPlaying(state.section<InterpolateState>().time,
+                       state.section<InterpolateState>().duration, playing);
   }
   bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "paths"; }
@@ -58,7 +59,8 @@ class InterpolateLab : public Lab {
     return "the paths from A to B at wall-clock speed";
   }
   void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.interpolate.time, state.interpolate.duration, dt);
+    player_.step(state.section<InterpolateState>().time, state.section<InterpolateState>().duration,
+                 dt);
   }
   void stop() override { player_.stop(); }
 

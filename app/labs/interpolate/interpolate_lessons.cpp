@@ -2,6 +2,7 @@
 // turns at a constant rate, and slerp without the flip. Each answers from the live paths.
 #include "labs/interpolate/interpolate_lab.hpp"
 #include "labs/interpolate/interpolate_panel.hpp"
+#include "labs/interpolate/interpolate_state.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
 
@@ -15,7 +16,7 @@ using namespace gimbal::ui;
 InterpolateState& presetAt(AppState& s, const char* preset) {
   s = stateFromJson(presetJson(preset), s);
   s.camera.reset();
-  return s.interpolate;
+  return s.section<InterpolateState>();
 }
 
 void lengthLine(const InterpolationRun& run, Interpolation method) {

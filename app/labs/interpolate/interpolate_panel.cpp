@@ -4,6 +4,7 @@
 
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/interpolate/interpolate_scene.hpp"
+#include "labs/interpolate/interpolate_state.hpp"
 #include "ui/plot.hpp"
 
 namespace gimbal::labs::interpolation {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "labs/interpolate/interpolate_state.hpp"
+
 namespace gimbal::labs::interpolation {
 
 namespace {

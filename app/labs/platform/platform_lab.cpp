@@ -6,6 +6,7 @@
 #include "labs/camera_presets.hpp"
 #include "labs/platform/platform_panel.hpp"
 #include "labs/platform/platform_scene.hpp"
+#include "labs/platform/platform_state.hpp"
 #include "state/json_fields.hpp"
 
 namespace gimbal::labs::inertial {
@@ -35,7 +36,7 @@ const PlatformModel& PlatformLabView::of(const LabView& view) {
 }
 
 void PlatformLab::readSection(const nlohmann::json& j, AppState& state) const {
-  PlatformState& s = state.platform;
+  PlatformState& s = state.section<PlatformState>();
   checkKeys(j, "\"platform\"", {"path", "rates", "servo_limit", "view", "duration", "time"});
   if (j.contains("path")) {
     const Json& path = j["path"];
@@ -61,7 +62,7 @@ void PlatformLab::readSection(const nlohmann::json& j, AppState& state) const {
 }
 
 nlohmann::ordered_json PlatformLab::writeSection(const AppState& state) const {
-  const PlatformState& s = state.platform;
+  const PlatformState& s = state.section<PlatformState>();
   return {{"path", pathName(s.path)},
           {"rates", toArray(s.ratesDegPerS)},
           {"servo_limit", s.servoLimitDegPerS},
@@ -71,7 +72,7 @@ nlohmann::ordered_json PlatformLab::writeSection(const AppState& state) const {
 }
 
 void PlatformLab::validate(const AppState& state) const {
-  const PlatformState& s = state.platform;
+  const PlatformState& s = state.section<PlatformState>();
   if (!s.ratesDegPerS.allFinite() || s.ratesDegPerS.cwiseAbs().maxCoeff() > kMaxRateDegPerS) {
     throw StateError("platform.rates must be within ±90 °/s");
   }
@@ -93,14 +94,14 @@ std::shared_ptr<const PlatformRun> PlatformLab::runOf(const PlatformState& state
 
 std::unique_ptr<LabView> PlatformLab::view(const AppState& state) const {
   PlatformModel m;
-  m.state = state.platform;
-  m.run = runOf(state.platform);
-  m.index = m.run->indexAt(state.platform.time);
+  m.state = state.section<PlatformState>();
+  m.run = runOf(state.section<PlatformState>());
+  m.index = m.run->indexAt(state.section<PlatformState>().time);
   return std::make_unique<PlatformLabView>(std::move(m));
 }
 
 void PlatformLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  inertial::drawControls(state.platform, widgets);
+  inertial::drawControls(state.section<PlatformState>(), widgets);
 }
 
 scene::Camera PlatformLab::autoCamera(const AppState&, float aspect) const {
@@ -116,29 +117,32 @@ scene::Camera PlatformLab::presetCamera(CameraView view, const AppState& state,
 
 const std::vector<Parameter>& PlatformLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.platform.time; }, 0.0, kMaxDuration},
+      {"time", "t", [](AppState& s) -> double& { return s.section<PlatformState>().time; }, 0.0,
+       kMaxDuration},
   };
   return list;
 }
 
 std::vector<LabKey> PlatformLab::keys() {
-  std::vector<LabKey> keys =
-      timeStepKeys([](AppState& s) -> double& { return s.platform.time; },
-                   [](const AppState& s) { return s.platform.duration; }, kTimeKeyStep);
-  keys.insert(
-      keys.end(),
-      {
-          {'G', false, "G", "show: 3 gimbals / 4 gimbals",
-           [](AppState& s) {
-             s.platform.view =
-                 s.platform.view == PlatformView::Three ? PlatformView::Four : PlatformView::Three;
-           }},
-          {'M', false, "M", "path: the next of pitch-over, barrel-roll, tumble, rates",
-           [](AppState& s) {
-             s.platform.path =
-                 kPaths[(static_cast<std::size_t>(s.platform.path) + 1) % std::size(kPaths)];
-           }},
-      });
+  std::vector<LabKey> keys = timeStepKeys(
+      [](AppState& s) -> double& { return s.section<PlatformState>().time; },
+      [](const AppState& s) { return s.section<PlatformState>().duration; }, kTimeKeyStep);
+  keys.insert(keys.end(),
+              {
+                  {'G', false, "G", "show: 3 gimbals / 4 gimbals",
+                   [](AppState& s) {
+                     s.section<PlatformState>().view =
+                         s.section<PlatformState>().view == PlatformView::Three
+                             ? PlatformView::Four
+                             : PlatformView::Three;
+                   }},
+                  {'M', false, "M", "path: the next of pitch-over, barrel-roll, tumble, rates",
+                   [](AppState& s) {
+                     s.section<PlatformState>().path =
+                         kPaths[(static_cast<std::size_t>(s.section<PlatformState>().path) + 1) %
+                                std::size(kPaths)];
+                   }},
+              });
   return keys;
 }
 

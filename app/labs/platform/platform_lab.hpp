@@ -28,8 +28,8 @@ class PlatformLabView : public LabView {
 
 class PlatformLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Platform; }
-  const char* name() const override { return "platform"; }
+  static constexpr const char* kName = "platform";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Inertial platforms"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;
@@ -48,13 +48,14 @@ class PlatformLab : public Lab {
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to its end.
   void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.platform.time, state.platform.duration, playing);
+    player_.setPlaying(state.section<PlatformState>().time, state.section<PlatformState>().duration,
+                       playing);
   }
   bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
   void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.platform.time, state.platform.duration, dt);
+    player_.step(state.section<PlatformState>().time, state.section<PlatformState>().duration, dt);
   }
   void stop() override { player_.stop(); }
 

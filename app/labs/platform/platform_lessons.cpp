@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "labs/platform/platform_lab.hpp"
+#include "labs/platform/platform_state.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
 
@@ -16,7 +17,7 @@ using namespace gimbal::ui;
 PlatformState& presetAt(AppState& s, const char* preset) {
   s = stateFromJson(presetJson(preset), s);
   s.camera.reset();
-  return s.platform;
+  return s.section<PlatformState>();
 }
 
 // The first time the middle angle is past `degrees`.
@@ -119,8 +120,10 @@ std::vector<LessonStep> PlatformLab::lessonSteps() {
          p.view = PlatformView::Four;
          p.time = 12.0;
        },
-       [](AppState& s) { return limitSlider(s.platform); },
-       [this](const AppState& s, const LabView&) { servoAnswer(*this, s.platform); }},
+       [](AppState& s) { return limitSlider(s.section<PlatformState>()); },
+       [this](const AppState& s, const LabView&) {
+         servoAnswer(*this, s.section<PlatformState>());
+       }},
   };
 }
 

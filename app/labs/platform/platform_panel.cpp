@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "labs/platform/platform_scene.hpp"
+#include "labs/platform/platform_state.hpp"
 #include "ui/plot.hpp"
 
 namespace gimbal::labs::inertial {

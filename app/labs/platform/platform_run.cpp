@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "labs/platform/platform_state.hpp"
+
 namespace gimbal::labs::inertial {
 
 namespace {

@@ -8,6 +8,7 @@
 #include "labs/gimbal/gimbal_scene.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_scene.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "state/json_fields.hpp"
 
 namespace gimbal::labs::rates {
@@ -43,7 +44,7 @@ void RatesView::drawReadout(const ui::PanelStyle& style) const {
 const RatesView& RatesView::of(const LabView& view) { return dynamic_cast<const RatesView&>(view); }
 
 void RatesLab::readSection(const nlohmann::json& r, AppState& state) const {
-  RatesState& s = state.rates;
+  RatesState& s = state.section<RatesState>();
   checkKeys(r, "\"rates\"", {"omega", "sequence", "start", "step", "duration", "time", "speed"});
   if (r.contains("omega")) readVector(r["omega"], "rates.omega", s.omegaDegPerS);
   if (r.contains("sequence")) s.sequence = readSequence(r["sequence"], "rates.sequence");
@@ -55,7 +56,7 @@ void RatesLab::readSection(const nlohmann::json& r, AppState& state) const {
 }
 
 nlohmann::ordered_json RatesLab::writeSection(const AppState& state) const {
-  const RatesState& s = state.rates;
+  const RatesState& s = state.section<RatesState>();
   const auto array = [](const Eigen::Vector3d& v) { return nlohmann::json{v[0], v[1], v[2]}; };
   return {{"omega", array(s.omegaDegPerS)},
           {"sequence", s.sequence.name()},
@@ -67,7 +68,7 @@ nlohmann::ordered_json RatesLab::writeSection(const AppState& state) const {
 }
 
 void RatesLab::validate(const AppState& state) const {
-  const RatesState& s = state.rates;
+  const RatesState& s = state.section<RatesState>();
   if (!s.omegaDegPerS.allFinite() || !s.startDeg.allFinite()) {
     throw StateError("rates.omega and rates.start must be finite");
   }
@@ -97,11 +98,12 @@ std::shared_ptr<const RatesRun> RatesLab::runOf(const RatesState& state) const {
 }
 
 std::unique_ptr<LabView> RatesLab::view(const AppState& state) const {
-  return std::make_unique<RatesView>(state.rates, runOf(state.rates), concealed());
+  return std::make_unique<RatesView>(state.section<RatesState>(),
+                                     runOf(state.section<RatesState>()), concealed());
 }
 
 void RatesLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  rates::drawControls(state.rates, widgets);
+  rates::drawControls(state.section<RatesState>(), widgets);
 }
 
 scene::Camera RatesLab::autoCamera(const AppState&, float aspect) const {
@@ -116,7 +118,8 @@ scene::Camera RatesLab::presetCamera(CameraView view, const AppState& state, flo
 
 const std::vector<Parameter>& RatesLab::parameters() const {
   static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.rates.timeSeconds; }, 0.0, kMaxDuration},
+      {"time", "t", [](AppState& s) -> double& { return s.section<RatesState>().timeSeconds; }, 0.0,
+       kMaxDuration},
   };
   return list;
 }

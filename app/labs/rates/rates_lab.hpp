@@ -32,8 +32,8 @@ class RatesView : public LabView {
 
 class RatesLab : public Lab {
  public:
-  LabKind kind() const override { return LabKind::Rates; }
-  const char* name() const override { return "rates"; }
+  static constexpr const char* kName = "rates";
+  const char* name() const override { return kName; }
   const char* title() const override { return "Rate kinematics"; }
 
   void readSection(const nlohmann::json& section, AppState& state) const override;
@@ -52,7 +52,8 @@ class RatesLab : public Lab {
   std::vector<LabKey> keys() override { return {}; }
   // Play runs the time at `speed` simulated seconds per second, to the end of the run.
   void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.rates.timeSeconds, state.rates.durationSeconds, playing);
+    player_.setPlaying(state.section<RatesState>().timeSeconds,
+                       state.section<RatesState>().durationSeconds, playing);
   }
   bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "motion"; }
@@ -60,7 +61,9 @@ class RatesLab : public Lab {
     return "the motion: the time runs at the chosen speed to the end of the run";
   }
   void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.rates.timeSeconds, state.rates.durationSeconds, dt * state.rates.speed);
+    player_.step(state.section<RatesState>().timeSeconds,
+                 state.section<RatesState>().durationSeconds,
+                 dt * state.section<RatesState>().speed);
   }
   void stop() override { player_.stop(); }
 

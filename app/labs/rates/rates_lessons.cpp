@@ -6,6 +6,7 @@
 #include "core/kinematics.hpp"
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "state/presets.hpp"
 #include "state/state_json.hpp"
 
@@ -19,7 +20,7 @@ using namespace gimbal::ui;
 void nearLockAt(AppState& s, double t) {
   s = stateFromJson(presetJson("rates-near-lock"), s);
   s.camera.reset();
-  s.rates.timeSeconds = t;
+  s.section<RatesState>().timeSeconds = t;
 }
 
 // The run's closest approach to lock: its distance and time.
@@ -38,8 +39,9 @@ Approach closestApproach(const RatesRun& run) {
 
 void whyAnswer(const AppState& state, const RatesView& view) {
   const RateSample& x = view.sample();
-  const double omega = state.rates.omegaDegPerS.norm();
-  const double qDot = quaternionRate(x.reference, comparisonOf(state.rates).omega).norm();
+  const double omega = state.section<RatesState>().omegaDegPerS.norm();
+  const double qDot =
+      quaternionRate(x.reference, comparisonOf(state.section<RatesState>()).omega).norm();
   wrapped(kAnswer,
           "The body turns at a steady |ω| = %.2f °/s, and |q̇| = |ω|/2 = %.4f /s at every "
           "instant: the quaternion's rates are bounded everywhere.",
@@ -76,7 +78,7 @@ void whichAnswer(const AppState& state, const RatesView& view) {
             "by %.2f° now: near lock its slopes change faster than a step of h = %.0f ms can "
             "follow.",
             s.t[static_cast<std::size_t>(wrong - s.errEulerDeg.begin())], x.errEulerDeg,
-            1000.0 * state.rates.stepSeconds);
+            1000.0 * state.section<RatesState>().stepSeconds);
   } else {
     wrapped(kAnswer, "The Euler-angle RK4 stayed within 0.1° of the reference in this run.");
   }

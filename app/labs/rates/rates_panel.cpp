@@ -6,6 +6,7 @@
 #include "core/kinematics.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/rates/rates_colors.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "ui/plot.hpp"
 
 namespace gimbal::labs::rates {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "labs/rates/rates_state.hpp"
+
 namespace gimbal::labs::rates {
 
 namespace {

@@ -4,7 +4,9 @@
 
 #include "labs/camera_presets.hpp"
 #include "labs/gimbal/gimbal_scene.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/rates/rates_colors.hpp"
+#include "labs/rates/rates_state.hpp"
 #include "scene/draw.hpp"
 
 namespace gimbal::labs::rates {
