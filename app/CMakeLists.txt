@@ -30,17 +30,19 @@ file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.
 set(PRESETS_BASE ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_data)
 embed_files(${PRESETS_BASE} gimbal::presets TABLE ${PRESET_FILES})
 file(GLOB_RECURSE LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labs/*.cpp)
-add_library(gimbal_labs STATIC
-  ${LAB_SOURCES}
+add_library(gimbal_state STATIC
+  state/camera_limits.cpp
   state/json_fields.cpp
-  state/state_json.cpp
   state/presets.cpp
-  web/state_link.cpp
   ${PRESETS_BASE}.cpp)
-target_include_directories(gimbal_labs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(gimbal_state
+  PUBLIC gimbal_core gimbal_scene gimbal_text nlohmann_json::nlohmann_json)
+add_library(gimbal_labs STATIC ${LAB_SOURCES})
+target_include_directories(gimbal_labs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gimbal_labs
-  PUBLIC gimbal_core gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
+  PUBLIC gimbal_core gimbal_state gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_files)
 
 # The browser's page (make web) or the desktop's window and executable.

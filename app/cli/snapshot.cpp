@@ -18,10 +18,10 @@
 #include "cli/numbers.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "render/headless_renderer.hpp"
 #include "scene/high_contrast.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
 
@@ -124,10 +124,10 @@ Sweep parseSweep(const std::string& text) {
 AppState resolveState(const SnapshotOptions& opt) {
   AppState s;
   try {
-    if (opt.preset) s = stateFromJson(presetJson(*opt.preset), s);
+    if (opt.preset) s = labs::stateFromJson(presetJson(*opt.preset), s);
     if (opt.stateFile) {
       if (opt.stateFile->empty()) throw UsageError("--state needs a file name");
-      s = loadStateFile(*opt.stateFile, s);
+      s = labs::loadStateFile(*opt.stateFile, s);
     }
     if (!opt.scene.empty()) s.lab = opt.scene;
     // The flags of one lab's values go through that lab: its parameters, as --sweep sets
@@ -147,7 +147,7 @@ AppState resolveState(const SnapshotOptions& opt) {
       labs.of("gimbal").readSection({{"sequence", sequence->name()}, {"angles", angles}}, s);
     }
     if (opt.noUi) s.showPanels = false;
-    validateState(s);
+    labs::validateState(s);
   } catch (const StateError& e) {
     throw UsageError(e.what());
   } catch (const PresetError& e) {
@@ -224,7 +224,7 @@ void runSnapshot(const SnapshotOptions& opt) {
       AppState& frame = frames.emplace_back(state);
       *sweptField(frame, sweep->parameter) = v;
       try {
-        validateState(frame);
+        labs::validateState(frame);
       } catch (const StateError& e) {
         throw UsageError("--sweep " + sweep->parameter + " = " + formatNumber(v) + ": " + e.what());
       }

@@ -1,6 +1,6 @@
 // The browser's session files (window/session_files.hpp): save and screenshot are
 // downloads, load is the file picker. The page has no file system of the user's to name.
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 #include "web/browser.hpp"
 #include "window/session_files.hpp"
 
@@ -15,8 +15,8 @@ SessionFiles::SessionFiles(std::string statePath, std::string screenshotDir)
 
 std::string SessionFiles::saveState(const AppState& state) const {
   try {
-    validateState(state);  // what is downloaded must load back
-    web::downloadText(kStateDownload, stateToJson(state));
+    labs::validateState(state);  // what is downloaded must load back
+    web::downloadText(kStateDownload, labs::stateToJson(state));
     return std::string("downloaded the state as ") + kStateDownload;
   } catch (const std::exception& e) {
     return std::string("could not save the state: ") + e.what();

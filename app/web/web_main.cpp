@@ -1,16 +1,16 @@
 // The browser page's program: the window app on the page's canvas (web/browser.hpp), opening
-// the scene its link asks for (web/state_link.hpp), or the default scene with a message in
+// the scene its link asks for (labs/state_link.hpp), or the default scene with a message in
 // the page when the link is bad.
 #include <emscripten.h>
 
 #include <cstring>
 #include <string>
 
+#include "labs/state_file.hpp"
+#include "labs/state_link.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "web/browser.hpp"
-#include "web/state_link.hpp"
 #include "window/app.hpp"
 
 namespace {
@@ -29,7 +29,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE void gimbal_lab_load_state(const char* name, con
 
 // The state as its JSON (a state file's text), for the page's tests; the caller frees it.
 extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_state_json() {
-  return app ? strdup(gimbal::stateToJson(app->state()).c_str()) : nullptr;
+  return app ? strdup(gimbal::labs::stateToJson(app->state()).c_str()) : nullptr;
 }
 
 // 1 when the app has nothing to draw until the next event (WindowApp::idle), for the page's
@@ -40,7 +40,7 @@ int main() {
   using namespace gimbal;
   window::WindowOptions options;
   try {
-    if (auto linked = web::stateFromFragment(web::pageFragment(), options.state)) {
+    if (auto linked = labs::stateFromFragment(web::pageFragment(), options.state)) {
       options.state = *linked;
     }
   } catch (const std::exception& e) {  // StateError, PresetError

@@ -18,8 +18,8 @@
 
 #include "files/atomic_file.hpp"
 #include "labs/panels.hpp"
+#include "labs/state_file.hpp"
 #include "scene/high_contrast.hpp"
-#include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
 #include "window/help.hpp"
@@ -305,7 +305,7 @@ void WindowApp::drawNotices() {
 
 void WindowApp::keepValid() {
   try {
-    validateState(state_);
+    labs::validateState(state_);
     lastValid_ = state_;
   } catch (const StateError& e) {
     state_ = lastValid_;

@@ -59,7 +59,7 @@ class WindowApp {
 
   // app.cpp
   bool setUp(std::string& error);
-  // Every state the window holds passes validateState, so that Ctrl+S can always write it
+  // Every state the window holds passes labs::validateState, so that Ctrl+S can always write it
   // and Ctrl+O or --state read it back the same: a change that leaves the limits (a typed
   // 1e999, an angle pushed past them key by key) is undone, and the status says why.
   void keepValid();

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "core/euler.hpp"
+#include "labs/state_file.hpp"
 #include "render/camera.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::window {
 

@@ -8,13 +8,13 @@
 #include <iostream>
 
 #include "labs/panels.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 #include "text/printable.hpp"
 #include "window/app.hpp"
 #include "window/key_bindings.hpp"
 #ifdef __EMSCRIPTEN__
+#include "labs/state_link.hpp"
 #include "web/browser.hpp"
-#include "web/state_link.hpp"
 #endif
 
 namespace gimbal::window {
@@ -289,7 +289,7 @@ void WindowApp::loadState() {
 
 void WindowApp::loadStateText(const std::string& name, const std::string& text) {
   try {
-    adopt(stateFromJson(text, state_), "loaded the state from " + name);
+    adopt(labs::stateFromJson(text, state_), "loaded the state from " + name);
   } catch (const std::exception& e) {
     status("could not load the state from " + name + ": " + e.what() + "; kept the current state");
   }
@@ -305,10 +305,10 @@ void WindowApp::adopt(const AppState& loaded, const std::string& message) {
 void WindowApp::copyLink() {
   keepValid();
 #ifdef __EMSCRIPTEN__
-  web::shareLink(web::stateFragment(state_));
+  web::shareLink(labs::stateFragment(state_));
   status("copied a link to this scene");
 #else
-  glfwSetClipboardString(window_->handle(), stateToJson(state_).c_str());
+  glfwSetClipboardString(window_->handle(), labs::stateToJson(state_).c_str());
   status("copied the state (its JSON) to the clipboard");
 #endif
 }

@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "labs/state_file.hpp"
 #include "render/image.hpp"
-#include "state/state_json.hpp"
 #include "text/printable.hpp"
 #include "window/app.hpp"
 
@@ -72,7 +72,7 @@ int WindowApp::runBenchMode() {
                   "%d frames at %dx%d (%s, %s, panels %s, %s): median %.2f ms (%.1fx the floor), "
                   "p95 %.2f ms, max %.2f ms",
                   options_.benchFrames, framebuffer_->width(), framebuffer_->height(),
-                  labName(state_.lab), run.name, state_.showPanels ? "on" : "off",
+                  labs::labName(state_.lab), run.name, state_.showPanels ? "on" : "off",
                   reinterpret_cast<const char*>(glGetString(GL_RENDERER)), at(0.5),
                   at(0.5) / floorMedian, at(0.95), ms.back());
     std::cout << line << std::endl;

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "labs/state_file.hpp"
 #include "render/image.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::window {
 
@@ -13,10 +13,10 @@ SessionFiles::SessionFiles(std::string statePath, std::string screenshotDir)
 std::string SessionFiles::saveState(const AppState& state) const {
   if (statePath_.empty()) return std::string("could not save the state: ") + kNoStateFile;
   try {
-    validateState(state);  // what is written must read back
+    labs::validateState(state);  // what is written must read back
     const std::filesystem::path parent = std::filesystem::path(statePath_).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
-    saveStateFile(statePath_, state);
+    labs::saveStateFile(statePath_, state);
     return "saved the state to " + statePath_;
   } catch (const std::exception& e) {
     return std::string("could not save the state: ") + e.what();
@@ -30,9 +30,9 @@ std::optional<AppState> SessionFiles::loadState(const AppState& current,
     return std::nullopt;
   }
   try {
-    // loadStateFile applies the file on a copy and validates it, so a bad file changes
+    // labs::loadStateFile applies the file on a copy and validates it, so a bad file changes
     // nothing.
-    AppState loaded = loadStateFile(statePath_, current);
+    AppState loaded = labs::loadStateFile(statePath_, current);
     message = "loaded the state from " + statePath_;
     return loaded;
   } catch (const std::exception& e) {

@@ -10,8 +10,8 @@
 #include <optional>
 
 #include "cli/errors.hpp"
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 #include "window/layout.hpp"
 #include "window/window_app.hpp"
 
@@ -68,13 +68,13 @@ void runWindowCommand(const Options& opt) {
   window::WindowOptions w;
   bool newStateFile = false;
   try {
-    if (opt.preset) w.state = stateFromJson(presetJson(*opt.preset), w.state);
+    if (opt.preset) w.state = labs::stateFromJson(presetJson(*opt.preset), w.state);
     if (opt.stateFile) {
       if (opt.stateFile->empty()) throw UsageError("--state needs a file name");
       // A file that does not exist yet is where Ctrl+S will create it.
       std::error_code ec;
       newStateFile = !fs::exists(fs::symlink_status(*opt.stateFile, ec));
-      if (!newStateFile) w.state = loadStateFile(*opt.stateFile, w.state);
+      if (!newStateFile) w.state = labs::loadStateFile(*opt.stateFile, w.state);
     }
   } catch (const StateError& e) {
     throw UsageError(e.what());

@@ -14,7 +14,7 @@
 #include "labs/control/control_state.hpp"
 #include "labs/control/spacecraft.hpp"
 #include "labs/registry.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 namespace gimbal::labs::control {
 namespace {
@@ -81,7 +81,8 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
   c.duration = 50.0;
   c.t = 12.25;
   c.compare = true;
-  const ControlState loaded = stateFromJson(stateToJson(s), AppState{}).section<ControlState>();
+  const ControlState loaded =
+      labs::stateFromJson(labs::stateToJson(s), AppState{}).section<ControlState>();
   EXPECT_EQ(loaded.inertia, c.inertia);
   EXPECT_EQ(loaded.k, c.k);
   EXPECT_EQ(loaded.kd, c.kd);
@@ -99,10 +100,10 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
 }
 
 TEST(ControlState, AScalarKdIsWrittenAsOneNumberAndReadAsDTimesOne) {
-  const nlohmann::json doc = nlohmann::json::parse(stateToJson(controlState()));
+  const nlohmann::json doc = nlohmann::json::parse(labs::stateToJson(controlState()));
   EXPECT_EQ(doc["control"]["kd"], nlohmann::json::array({2.0}));
   const ControlState c =
-      stateFromJson(R"({"control": {"kd": [0.5]}})", AppState{}).section<ControlState>();
+      labs::stateFromJson(R"({"control": {"kd": [0.5]}})", AppState{}).section<ControlState>();
   EXPECT_FALSE(c.kdPerAxis);
   EXPECT_EQ(c.kdDiagonal(), Eigen::Vector3d::Constant(0.5));
 }
@@ -134,7 +135,7 @@ TEST_P(ControlStateErrors, AreRejectedNamingTheValue) {
   const std::string text =
       std::string(R"({"scene": "control", "control": )") + GetParam().json + "}";
   try {
-    stateFromJson(text, AppState{});
+    labs::stateFromJson(text, AppState{});
     FAIL() << "accepted " << text;
   } catch (const StateError& e) {
     EXPECT_NE(std::string(e.what()).find(GetParam().messagePart), std::string::npos) << e.what();
@@ -186,7 +187,7 @@ TEST(ControlState, NonFiniteValuesAreRejected) {
   for (std::size_t i = 0; i < breaks.size(); ++i) {
     AppState s = controlState();
     breaks[i](s.section<ControlState>());
-    EXPECT_THROW(validateState(s), StateError) << "case " << i;
+    EXPECT_THROW(labs::validateState(s), StateError) << "case " << i;
   }
 }
 
@@ -288,7 +289,7 @@ AppState setUpStep(const std::string& title) {
 TEST(ControlLessons, From350DegreesThePlainLawUnwindsAndSignEtaTurnsTheShortWay) {
   const AppState s = setUpStep("350° about z");
   EXPECT_TRUE(s.section<ControlState>().compare);
-  ASSERT_NO_THROW(validateState(s));
+  ASSERT_NO_THROW(labs::validateState(s));
   // §5: about 351° against about 10° over the 30 s run.
   const double plain = lab().run(s.section<ControlState>(), ControlLaw::Plain)->turnedDeg.back();
   const double sign = lab().run(s.section<ControlState>(), ControlLaw::SignEta)->turnedDeg.back();
@@ -300,7 +301,7 @@ TEST(ControlLessons, From350DegreesThePlainLawUnwindsAndSignEtaTurnsTheShortWay)
 
 TEST(ControlLessons, ASmallKdSettlesLaterThanTheDefault) {
   const AppState s = setUpStep("A small K_d");
-  ASSERT_NO_THROW(validateState(s));
+  ASSERT_NO_THROW(labs::validateState(s));
   ASSERT_LT(s.section<ControlState>().kd[0], 1.0);
   const std::optional<double> slow =
       lab().run(s.section<ControlState>(), s.section<ControlState>().law)->settledFrom(1.0);

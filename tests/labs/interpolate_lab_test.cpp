@@ -8,8 +8,8 @@
 #include "labs/interpolate/interpolate_scene.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::labs::interpolation {
 namespace {
@@ -18,7 +18,7 @@ const InterpolateLab& lab() {
   return dynamic_cast<const InterpolateLab&>(registry().of("interpolate"));
 }
 
-AppState preset(const char* name) { return stateFromJson(presetJson(name), AppState{}); }
+AppState preset(const char* name) { return labs::stateFromJson(presetJson(name), AppState{}); }
 
 // A copy: the view, often a temporary, owns the model it refers to.
 InterpolateModel modelOf(const LabView& view) { return InterpolateView::of(view); }
@@ -36,7 +36,7 @@ const scene::LineBatch* batchTagged(const scene::Scene& s, const std::string& ta
 
 std::string errorOf(const std::string& section) {
   try {
-    stateFromJson(R"({"interpolate": )" + section + "}", AppState{});
+    labs::stateFromJson(R"({"interpolate": )" + section + "}", AppState{});
   } catch (const StateError& e) {
     return e.what();
   }
@@ -55,7 +55,7 @@ TEST(InterpolateState, EveryFieldRoundTripsThroughTheStateFile) {
   i.duration = 7.5;
   i.time = 3.25;
   const InterpolateState loaded =
-      stateFromJson(stateToJson(s), AppState{}).section<InterpolateState>();
+      labs::stateFromJson(labs::stateToJson(s), AppState{}).section<InterpolateState>();
   EXPECT_EQ(loaded.sequence.name(), "zxz");
   EXPECT_EQ(loaded.fromDeg, i.fromDeg);
   EXPECT_EQ(loaded.toDeg, i.toDeg);
@@ -79,7 +79,7 @@ TEST(InterpolateState, BadValuesAreNamed) {
   EXPECT_NE(errorOf(R"({"speed": 1})").find("unknown key 'speed'"), std::string::npos);
   AppState s;
   s.section<InterpolateState>().fromDeg[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(validateState(s), StateError);
+  EXPECT_THROW(labs::validateState(s), StateError);
 }
 
 TEST(InterpolateRun, ScrubbingOrChangingTheShownPathsKeepsTheRun) {
@@ -189,7 +189,7 @@ AppState setUpStep(const std::string& title) {
     if (step.title == title) step.setUp(s);
   }
   EXPECT_EQ(s.lab, "interpolate") << "no step " << title;
-  EXPECT_NO_THROW(validateState(s));
+  EXPECT_NO_THROW(labs::validateState(s));
   return s;
 }
 

@@ -13,7 +13,7 @@
 #include "labs/lessons.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 namespace gimbal::labs {
 namespace {
@@ -34,10 +34,10 @@ AppState distinctState(const Lab& lab) {
 TEST(EveryLab, RoundTripsThroughTheStateFile) {
   for (const auto& lab : registry().all()) {
     const AppState s = distinctState(*lab);
-    const std::string text = stateToJson(s);
-    const AppState loaded = stateFromJson(text, AppState{});
+    const std::string text = labs::stateToJson(s);
+    const AppState loaded = labs::stateFromJson(text, AppState{});
     EXPECT_EQ(loaded.lab, lab->name()) << lab->name();
-    EXPECT_EQ(stateToJson(loaded), text) << lab->name();
+    EXPECT_EQ(labs::stateToJson(loaded), text) << lab->name();
     for (const Parameter& p : lab->parameters()) {
       AppState a = s, b = loaded;
       EXPECT_EQ(p.field(a), p.field(b)) << lab->name() << " " << p.name;
@@ -129,7 +129,7 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
   for (int i = 0; i < lessons.stepCount(); ++i) {
     AppState s;
     lessons.go(i, s);
-    EXPECT_NO_THROW(validateState(s)) << "step " << i + 1;
+    EXPECT_NO_THROW(labs::validateState(s)) << "step " << i + 1;
     EXPECT_STREQ(labs.of(s.lab).name(), lessons.stepLab().name()) << "step " << i + 1;
     const auto& gunner = dynamic_cast<const gunner::GunnerLab&>(labs.of("gunner"));
     aiming += gunner.exercise.ready() ? 1 : 0;

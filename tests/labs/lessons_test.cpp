@@ -25,8 +25,8 @@
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::labs {
 namespace {
@@ -44,7 +44,7 @@ class LessonSteps : public test::BareImGui {
     for (int i = 0; i < lessons.stepCount(); ++i) {
       lessons.go(i, s);
       if (lessons.current().title == title) {
-        ASSERT_NO_THROW(validateState(s)) << title;
+        ASSERT_NO_THROW(labs::validateState(s)) << title;
         ASSERT_STREQ(labs.of(s.lab).name(), lessons.stepLab().name()) << title;
         return;
       }
@@ -356,13 +356,13 @@ TEST_F(LessonSteps, TheLongWayRoundHidesHowFarEachPathTurnsUntilRevealed) {
 // --- opening, moving, ending ---------------------------------------------------------------
 
 TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
-  s = stateFromJson(presetJson("gunner-80"), AppState{});
+  s = labs::stateFromJson(presetJson("gunner-80"), AppState{});
   lessons.open(s);
   EXPECT_STREQ(lessons.current().title, "25° or 80°?");
   EXPECT_EQ(s.section<GunnerState>().elevationDeg,
             25.0);  // the question's 25°, not the preset's 80°
 
-  s = stateFromJson(presetJson("gimbal-zyx"), AppState{});
+  s = labs::stateFromJson(presetJson("gimbal-zyx"), AppState{});
   lessons.open(s);
   EXPECT_STREQ(lessons.stepLab().name(), "gimbal");
   EXPECT_STREQ(lessons.current().title, "β = 90°");

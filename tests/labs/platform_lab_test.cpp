@@ -8,22 +8,22 @@
 #include "labs/platform/platform_scene.hpp"
 #include "labs/platform/platform_state.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "scene/models.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::labs::inertial {
 namespace {
 
 const PlatformLab& lab() { return dynamic_cast<const PlatformLab&>(registry().of("platform")); }
 
-AppState preset(const char* name) { return stateFromJson(presetJson(name), AppState{}); }
+AppState preset(const char* name) { return labs::stateFromJson(presetJson(name), AppState{}); }
 
 PlatformModel modelOf(const AppState& s) { return PlatformLabView::of(*lab().view(s)); }
 
 std::string errorOf(const std::string& section) {
   try {
-    stateFromJson(R"({"platform": )" + section + "}", AppState{});
+    labs::stateFromJson(R"({"platform": )" + section + "}", AppState{});
   } catch (const StateError& e) {
     return e.what();
   }
@@ -40,7 +40,8 @@ TEST(PlatformState, EveryFieldRoundTripsThroughTheStateFile) {
   p.view = PlatformView::Four;
   p.duration = 33.0;
   p.time = 7.25;
-  const PlatformState loaded = stateFromJson(stateToJson(s), AppState{}).section<PlatformState>();
+  const PlatformState loaded =
+      labs::stateFromJson(labs::stateToJson(s), AppState{}).section<PlatformState>();
   EXPECT_EQ(loaded.path, PlatformPath::Rates);
   EXPECT_EQ(loaded.ratesDegPerS, p.ratesDegPerS);
   EXPECT_EQ(loaded.servoLimitDegPerS, 12.5);
@@ -167,7 +168,7 @@ AppState setUpStep(const std::string& title) {
     if (step.title == title) step.setUp(s);
   }
   EXPECT_EQ(s.lab, "platform") << "no step " << title;
-  EXPECT_NO_THROW(validateState(s));
+  EXPECT_NO_THROW(labs::validateState(s));
   return s;
 }
 

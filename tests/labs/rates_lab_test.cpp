@@ -10,17 +10,17 @@
 #include "labs/rates/rates_scene.hpp"
 #include "labs/rates/rates_state.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::labs::rates {
 namespace {
 
-AppState preset(const char* name) { return stateFromJson(presetJson(name), AppState{}); }
+AppState preset(const char* name) { return labs::stateFromJson(presetJson(name), AppState{}); }
 
 std::string errorOf(const std::string& section) {
   try {
-    stateFromJson(R"({"rates": )" + section + "}", AppState{});
+    labs::stateFromJson(R"({"rates": )" + section + "}", AppState{});
   } catch (const StateError& e) {
     return e.what();
   }

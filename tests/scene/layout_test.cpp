@@ -8,11 +8,11 @@
 #include "bare_imgui.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "render/camera.hpp"
 #include "render/label_layout.hpp"
 #include "scene/high_contrast.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal::labs {
 namespace {
@@ -27,7 +27,7 @@ class ClassroomLayout : public test::BareImGui {};
 TEST_F(ClassroomLayout, EveryPresetsSubjectIsInTheSceneViewportAndItsLabelsDoNotOverlap) {
   ImGui::NewFrame();  // for CalcTextSize
   for (const std::string& preset : presetNames()) {
-    const AppState state = stateFromJson(presetJson(preset), AppState{});
+    const AppState state = labs::stateFromJson(presetJson(preset), AppState{});
     const Lab& lab = registry().of(state.lab);
     for (const Size& size : kSizes) {
       for (const float unit : {1.0f, 2.0f}) {
@@ -85,7 +85,7 @@ TEST(HighContrast, ContrastRatioFollowsWcag) {
 
 TEST(HighContrast, EveryPresetsLabelsReadAtFourAndAHalfToOneAndItsLinesAtThreeToOne) {
   for (const std::string& preset : presetNames()) {
-    const AppState state = stateFromJson(presetJson(preset), AppState{});
+    const AppState state = labs::stateFromJson(presetJson(preset), AppState{});
     const Lab& lab = registry().of(state.lab);
     scene::Scene scene = lab.view(state)->scene(lab.cameraFor(state, 16.0f / 9));
     scene::applyHighContrast(scene);

@@ -1,12 +1,12 @@
-// The browser page's links (app/web/state_link.hpp): #preset= and #state= fragments.
-#include "web/state_link.hpp"
+// The browser page's links (app/labs/state_link.hpp): #preset= and #state= fragments.
+#include "labs/state_link.hpp"
 
 #include <gtest/gtest.h>
 
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
-namespace gimbal::web {
+namespace gimbal::labs {
 namespace {
 
 // RFC 4648 §10's test vectors, in the URL-safe alphabet and without padding.
@@ -36,17 +36,18 @@ TEST(Base64Url, RejectsWhatIsNotBase64Url) {
 TEST(StateLink, RoundTripsEveryPreset) {
   for (const std::string& name : presetNames()) {
     SCOPED_TRACE(name);
-    const AppState state = stateFromJson(presetJson(name), AppState{});
+    const AppState state = labs::stateFromJson(presetJson(name), AppState{});
     const std::optional<AppState> back = stateFromFragment("#" + stateFragment(state), AppState{});
     ASSERT_TRUE(back);
-    EXPECT_EQ(stateToJson(*back), stateToJson(state));
+    EXPECT_EQ(labs::stateToJson(*back), labs::stateToJson(state));
   }
 }
 
 TEST(StateLink, OpensAPresetByName) {
   const std::optional<AppState> linked = stateFromFragment("preset=gunner-80", AppState{});
   ASSERT_TRUE(linked);
-  EXPECT_EQ(stateToJson(*linked), stateToJson(stateFromJson(presetJson("gunner-80"), AppState{})));
+  EXPECT_EQ(labs::stateToJson(*linked),
+            labs::stateToJson(labs::stateFromJson(presetJson("gunner-80"), AppState{})));
 }
 
 TEST(StateLink, AnEmptyFragmentAsksForNothing) {
@@ -72,4 +73,4 @@ TEST(StateLink, BadFragmentsThrowWithAOneLineReason) {
 }
 
 }  // namespace
-}  // namespace gimbal::web
+}  // namespace gimbal::labs

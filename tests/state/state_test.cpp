@@ -13,7 +13,7 @@
 #include "files/atomic_file.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_state.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal {
@@ -44,7 +44,7 @@ AppState sample() {
 }
 
 void expectSame(const AppState& a, const AppState& b) {
-  EXPECT_STREQ(labName(a.lab), labName(b.lab));  // "" stands for the first lab
+  EXPECT_STREQ(labs::labName(a.lab), labs::labName(b.lab));  // "" stands for the first lab
   EXPECT_EQ(a.section<GunnerState>().azimuthDeg, b.section<GunnerState>().azimuthDeg);
   EXPECT_EQ(a.section<GunnerState>().elevationDeg, b.section<GunnerState>().elevationDeg);
   EXPECT_EQ(a.section<GunnerState>().target.show, b.section<GunnerState>().target.show);
@@ -68,7 +68,7 @@ void expectSame(const AppState& a, const AppState& b) {
 
 std::string errorOf(const std::string& text) {
   try {
-    stateFromJson(text, AppState{});
+    labs::stateFromJson(text, AppState{});
   } catch (const StateError& e) {
     return e.what();
   }
@@ -77,14 +77,14 @@ std::string errorOf(const std::string& text) {
 
 TEST(StateJson, RoundTripsEveryField) {
   const AppState s = sample();
-  expectSame(stateFromJson(stateToJson(s), AppState{}), s);
+  expectSame(labs::stateFromJson(labs::stateToJson(s), AppState{}), s);
   // A default state (auto camera) round-trips too.
-  expectSame(stateFromJson(stateToJson(AppState{}), sample()), AppState{});
+  expectSame(labs::stateFromJson(labs::stateToJson(AppState{}), sample()), AppState{});
 }
 
 TEST(StateJson, MissingKeysKeepTheBase) {
   const AppState base = sample();
-  const AppState s = stateFromJson(R"({"gunner": {"elevation": 25}})", base);
+  const AppState s = labs::stateFromJson(R"({"gunner": {"elevation": 25}})", base);
   EXPECT_EQ(s.section<GunnerState>().elevationDeg, 25);
   EXPECT_EQ(s.section<GunnerState>().azimuthDeg, base.section<GunnerState>().azimuthDeg);
   EXPECT_EQ(s.section<GimbalState>().sequence.name(), base.section<GimbalState>().sequence.name());
@@ -117,8 +117,8 @@ class StateFile : public ::testing::Test {
 
 TEST_F(StateFile, SaveThenLoadGivesTheSameState) {
   const std::string path = (dir / "s.json").string();
-  saveStateFile(path, sample());
-  expectSame(loadStateFile(path, AppState{}), sample());
+  labs::saveStateFile(path, sample());
+  expectSame(labs::loadStateFile(path, AppState{}), sample());
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
@@ -126,12 +126,12 @@ TEST_F(StateFile, CorruptFileNamesThePathAndKeepsNothingHalfApplied) {
   const std::string path = (dir / "bad.json").string();
   writeFileAtomically(path, "{\"gunner\": {\"elevation\": 10}, \"scene\": ");
   try {
-    loadStateFile(path, sample());
+    labs::loadStateFile(path, sample());
     FAIL() << "expected a StateError";
   } catch (const StateError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
   }
-  EXPECT_THROW(loadStateFile((dir / "missing.json").string(), sample()), StateError);
+  EXPECT_THROW(labs::loadStateFile((dir / "missing.json").string(), sample()), StateError);
 }
 
 TEST_F(StateFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
@@ -231,7 +231,7 @@ TEST(StateJson, AnglesOutsideTheLimitsAreRefusedByName) {
 }
 
 // The property the window relies on (app/window/app.cpp, keepValid): every state that
-// passes validateState writes a file that reads back as the same state, bit for bit.
+// passes labs::validateState writes a file that reads back as the same state, bit for bit.
 TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
   std::mt19937_64 random(13);
   const auto uniform = [&random](double lo, double hi) {
@@ -279,15 +279,15 @@ TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
     }
     s.showPanels = random() % 2;
     try {
-      validateState(s);
+      labs::validateState(s);
     } catch (const StateError&) {
       continue;  // the window never holds such a state
     }
     ++valid;
-    const std::string text = stateToJson(s);
-    const AppState loaded = stateFromJson(text, AppState{});
+    const std::string text = labs::stateToJson(s);
+    const AppState loaded = labs::stateFromJson(text, AppState{});
     expectSame(loaded, s);
-    ASSERT_EQ(stateToJson(loaded), text);
+    ASSERT_EQ(labs::stateToJson(loaded), text);
     if (HasFailure()) break;
   }
   EXPECT_GT(valid, 10000);
@@ -296,7 +296,7 @@ TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
 TEST_F(StateFile, FilesOverTheLimitAndFilesThatAreNotRegularAreRefused) {
   const auto errorOfFile = [](const std::string& path) {
     try {
-      loadStateFile(path, AppState{});
+      labs::loadStateFile(path, AppState{});
     } catch (const StateError& e) {
       return std::string(e.what());
     }

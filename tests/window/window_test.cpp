@@ -16,9 +16,9 @@
 #include "app_process.hpp"
 #include "image_compare.hpp"
 #include "labs/gunner/gunner_state.hpp"
+#include "labs/state_file.hpp"
 #include "run_command.hpp"
 #include "screen_grab.hpp"
-#include "state/state_json.hpp"
 
 namespace gimbal {
 namespace {
@@ -261,7 +261,7 @@ TEST_F(WindowX11, DraggingTheElevationSliderMovesTheGunAndTheDofReadout) {
 
   // The slider set e = 90° (it clamps at its end), the typed entry a = −47.5°, in the file
   // the app saved.
-  const AppState saved = loadStateFile(path("state.json"), AppState{});
+  const AppState saved = labs::loadStateFile(path("state.json"), AppState{});
   EXPECT_EQ(saved.section<GunnerState>().elevationDeg, 90.0);
   EXPECT_EQ(saved.section<GunnerState>().azimuthDeg, -47.5);
 
@@ -309,7 +309,7 @@ TEST_F(WindowX11, CtrlClickEntryEndsOnAQuickEnterEveryTimeAndTheKeysWorkAfterIt)
     }
     ASSERT_NE(app->out().find("saved the state", before), std::string::npos)
         << "the entry of " << value << " stayed open";
-    EXPECT_EQ(loadStateFile(path("state.json"), AppState{}).section<GunnerState>().azimuthDeg,
+    EXPECT_EQ(labs::loadStateFile(path("state.json"), AppState{}).section<GunnerState>().azimuthDeg,
               std::stod(value));
   }
   quit(*app);
@@ -337,8 +337,9 @@ TEST_F(WindowX11, StateSavedByTheWindowLoadsBackTheSame) {
                      "--screenshot-dir", dir_.string()});
   key("ctrl+s");
   waitForLine(*app, "saved the state to");
-  const AppState expected = loadStateFile(path("original.json"), AppState{});
-  EXPECT_EQ(stateToJson(loadStateFile(path("work.json"), AppState{})), stateToJson(expected));
+  const AppState expected = labs::loadStateFile(path("original.json"), AppState{});
+  EXPECT_EQ(labs::stateToJson(labs::loadStateFile(path("work.json"), AppState{})),
+            labs::stateToJson(expected));
 
   // Load: another state written to the file replaces the window's state.
   test::writeText(path("work.json"), gunnerState(70));
@@ -347,8 +348,8 @@ TEST_F(WindowX11, StateSavedByTheWindowLoadsBackTheSame) {
   const std::string shot = screenshot(*app);
   quit(*app);
   // The gunner keys apply over the window's state, as over the base in snapshot --state.
-  const AppState loaded = loadStateFile(path("work.json"), expected);
-  saveStateFile(path("loaded.json"), loaded);
+  const AppState loaded = labs::loadStateFile(path("work.json"), expected);
+  labs::saveStateFile(path("loaded.json"), loaded);
   expectSamePixels(shot, snapshot({"--state", path("loaded.json")}, "loaded.png"));
 }
 
@@ -485,7 +486,7 @@ TEST_F(WindowX11, TheWheelStaysWithinTheCameraLimitsAndSavedStatesLoadBack) {
     waitForLine(*app, "saved the state to " + path("state.json"));
     const std::string saved = test::readText(path("state.json"));
     EXPECT_EQ(saved.find("null"), std::string::npos) << saved;
-    const AppState s = loadStateFile(path("state.json"), AppState{});  // throws if it cannot
+    const AppState s = labs::loadStateFile(path("state.json"), AppState{});  // throws if it cannot
     ASSERT_TRUE(s.camera.has_value());
     const double distance = (s.camera->eye - s.camera->target).norm();
     if (std::string(button) == "4") {
@@ -512,7 +513,7 @@ TEST_F(WindowX11, ANewStateFileIsCreatedByCtrlS) {
   key("ctrl+s");
   waitForLine(*app, "saved the state to " + file);
   quit(*app);
-  EXPECT_NO_THROW(loadStateFile(file, AppState{}));
+  EXPECT_NO_THROW(labs::loadStateFile(file, AppState{}));
 }
 
 // Issue 13, item 9: with neither HOME nor XDG_CONFIG_HOME there is no state file; Ctrl+S

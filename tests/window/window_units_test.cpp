@@ -15,8 +15,8 @@
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/lessons.hpp"
 #include "labs/registry.hpp"
+#include "labs/state_file.hpp"
 #include "render/camera.hpp"
-#include "state/state_json.hpp"
 #include "window/camera_control.hpp"
 #include "window/key_bindings.hpp"
 #include "window/layout.hpp"
@@ -128,22 +128,22 @@ TEST(CameraControl, TheWheelAndPanningStayWithinTheStateLimits) {
   }
   scene::Camera z = c;
   for (int i = 0; i < 2000; ++i) z = window::zoom(z, 1.0f);
-  EXPECT_NO_THROW(validateState(seenThrough(z)));
+  EXPECT_NO_THROW(labs::validateState(seenThrough(z)));
   for (int i = 0; i < 2000; ++i) z = window::zoom(z, -1.0f);
-  EXPECT_NO_THROW(validateState(seenThrough(z)));
+  EXPECT_NO_THROW(labs::validateState(seenThrough(z)));
   // Panning a long way stops the target at the limit, with the view unchanged.
   scene::Camera p = c;
   for (int i = 0; i < 1000; ++i) p = window::pan(p, 1e5f, -1e5f, 100);
   EXPECT_LE(p.target.cwiseAbs().maxCoeff(), camera_limits::kMaxTargetCoordinate);
   EXPECT_LT(((p.eye - p.target) - (c.eye - c.target)).norm(), 1e-3f);
-  EXPECT_NO_THROW(validateState(seenThrough(p)));
+  EXPECT_NO_THROW(labs::validateState(seenThrough(p)));
 }
 
 // The window's state changes, as app/window/{commands,input}.cpp make them: mouse orbit,
 // pan and wheel with any amounts, the camera presets, the arrow keys (clamped to each
 // parameter's range), the digit snaps, every lab's own keys, the sweep at any time, the
 // lesson steps, Tab and U, typed slider values. After each, what the window keeps (keepValid: the
-// state, if it passes validateState, else the one before) must save and load back the same.
+// state, if it passes labs::validateState, else the one before) must save and load back the same.
 TEST(WindowStates, EveryStateTheWindowCanProduceSavesAndLoadsBackTheSame) {
   labs::Labs labs;
   labs::Lessons lessons(labs);
@@ -240,7 +240,7 @@ TEST(WindowStates, EveryStateTheWindowCanProduceSavesAndLoadsBackTheSame) {
         break;
     }
     try {
-      validateState(next);
+      labs::validateState(next);
       state = next;
     } catch (const StateError& e) {
       // The window's own camera moves always stay within the limits; a key pushed far
@@ -248,9 +248,9 @@ TEST(WindowStates, EveryStateTheWindowCanProduceSavesAndLoadsBackTheSame) {
       ASSERT_FALSE(cameraMove) << e.what();
       ++refused;
     }
-    const std::string text = stateToJson(state);
-    const AppState loaded = stateFromJson(text, AppState{});
-    ASSERT_EQ(stateToJson(loaded), text) << "step " << i;
+    const std::string text = labs::stateToJson(state);
+    const AppState loaded = labs::stateFromJson(text, AppState{});
+    ASSERT_EQ(labs::stateToJson(loaded), text) << "step " << i;
     ASSERT_EQ(loaded.camera.has_value(), state.camera.has_value());
     if (state.camera) {
       ASSERT_EQ(loaded.camera->eye, state.camera->eye);

@@ -3,8 +3,7 @@
 #include "labs/interpolate/interpolate_lab.hpp"
 #include "labs/interpolate/interpolate_panel.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
-#include "state/presets.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 namespace gimbal::labs::interpolation {
 
@@ -14,8 +13,7 @@ using namespace gimbal::ui;
 
 // A preset's state, shown half way with the lab's own camera.
 InterpolateState& presetAt(AppState& s, const char* preset) {
-  s = stateFromJson(presetJson(preset), s);
-  s.camera.reset();
+  setUpFromPreset(s, preset);
   return s.section<InterpolateState>();
 }
 

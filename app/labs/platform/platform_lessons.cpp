@@ -5,8 +5,7 @@
 
 #include "labs/platform/platform_lab.hpp"
 #include "labs/platform/platform_state.hpp"
-#include "state/presets.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 namespace gimbal::labs::inertial {
 
@@ -15,8 +14,7 @@ namespace {
 using namespace gimbal::ui;
 
 PlatformState& presetAt(AppState& s, const char* preset) {
-  s = stateFromJson(presetJson(preset), s);
-  s.camera.reset();
+  setUpFromPreset(s, preset);
   return s.section<PlatformState>();
 }
 

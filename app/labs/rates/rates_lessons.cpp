@@ -7,8 +7,7 @@
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
-#include "state/presets.hpp"
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -18,8 +17,7 @@ using namespace gimbal::ui;
 
 // The preset's rates section at time t, shown with the lab's own camera.
 void nearLockAt(AppState& s, double t) {
-  s = stateFromJson(presetJson("rates-near-lock"), s);
-  s.camera.reset();
+  setUpFromPreset(s, "rates-near-lock");
   s.section<RatesState>().timeSeconds = t;
 }
 

@@ -1,4 +1,4 @@
-#include "state/state_json.hpp"
+#include "labs/state_file.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -8,8 +8,9 @@
 #include "core/euler.hpp"
 #include "files/atomic_file.hpp"
 #include "labs/registry.hpp"
+#include "state/presets.hpp"
 
-namespace gimbal {
+namespace gimbal::labs {
 namespace {
 
 using namespace json_fields;
@@ -38,45 +39,10 @@ void readCamera(const Json& c, AppState& s) {
 
 }  // namespace
 
-const char* labName(const std::string& lab) { return labs::registry().of(lab).name(); }
-
-void checkCamera(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                 const Eigen::Vector3d& up, double fovDegrees) {
-  using namespace camera_limits;
-  const auto range = [](double lo, double hi) {
-    return "[" + numberText(lo) + ", " + numberText(hi) + "]";
-  };
-  for (const auto& [v, name] :
-       {std::pair{&eye, "camera.eye"}, {&target, "camera.target"}, {&up, "camera.up"}}) {
-    if (!v->allFinite()) throw StateError(std::string(name) + " must be finite");
-  }
-  if (!(fovDegrees >= kMinFovDegrees && fovDegrees <= kMaxFovDegrees)) {
-    throw StateError("camera.fov must be within " + range(kMinFovDegrees, kMaxFovDegrees) +
-                     " degrees, got " + numberText(fovDegrees));
-  }
-  if (target.cwiseAbs().maxCoeff() > kMaxTargetCoordinate) {
-    throw StateError("camera.target must be within ±" + numberText(kMaxTargetCoordinate) +
-                     " m in each coordinate");
-  }
-  const Eigen::Vector3d view = target - eye;
-  const double distance = view.stableNorm();
-  if (!(distance >= kMinDistance && distance <= kMaxDistance)) {
-    throw StateError("camera.eye must be " + range(kMinDistance, kMaxDistance) +
-                     " m from camera.target, got " + numberText(distance));
-  }
-  const double upLength = up.stableNorm();
-  if (!(upLength >= kMinUpLength && upLength <= kMaxUpLength)) {
-    throw StateError("camera.up must have a length within " + range(kMinUpLength, kMaxUpLength) +
-                     ", got " + numberText(upLength));
-  }
-  if ((up / upLength).cross(view / distance).norm() < std::sin(deg2rad(kMinUpAngleDegrees))) {
-    throw StateError("camera.up must be at least " + numberText(kMinUpAngleDegrees) +
-                     " degrees off the view direction");
-  }
-}
+const char* labName(const std::string& lab) { return registry().of(lab).name(); }
 
 void validateState(const AppState& s) {
-  for (const auto& lab : labs::registry().all()) lab->validate(s);
+  for (const auto& lab : registry().all()) lab->validate(s);
   if (s.camera) {
     checkCamera(s.camera->eye.cast<double>(), s.camera->target.cast<double>(),
                 s.camera->up.cast<double>(), s.camera->fovYDegrees);
@@ -85,7 +51,7 @@ void validateState(const AppState& s) {
 
 AppState stateFromJson(const std::string& text, const AppState& base) {
   const Json doc = json_fields::parse(text);
-  const labs::Labs& labs = labs::registry();
+  const Labs& labs = registry();
   std::vector<std::string> keys = {"scene"};
   for (const auto& lab : labs.all()) keys.push_back(lab->name());
   keys.insert(keys.end(), {"camera", "panels"});
@@ -94,7 +60,7 @@ AppState stateFromJson(const std::string& text, const AppState& base) {
   try {  // the readers check each type first; this is for what they may have missed
     if (doc.contains("scene")) {
       const Json& scene = doc["scene"];
-      const labs::Lab* lab =
+      const Lab* lab =
           scene.is_string() ? labs.named(scene.get_ref<const std::string&>()) : nullptr;
       if (!lab) {
         throw StateError("unknown scene " + describe(scene) + "; valid: " + labs.namesText());
@@ -130,7 +96,7 @@ AppState loadStateFile(const std::string& path, const AppState& base) {
 std::string stateToJson(const AppState& s, int indent) {
   nlohmann::ordered_json doc;
   doc["scene"] = labName(s.lab);
-  for (const auto& lab : labs::registry().all()) doc[lab->name()] = lab->writeSection(s);
+  for (const auto& lab : registry().all()) doc[lab->name()] = lab->writeSection(s);
   if (s.camera) {
     doc["camera"] = {{"eye", toArray(s.camera->eye)},
                      {"target", toArray(s.camera->target)},
@@ -147,4 +113,9 @@ void saveStateFile(const std::string& path, const AppState& state) {
   writeFileAtomically(path, stateToJson(state));
 }
 
-}  // namespace gimbal
+void setUpFromPreset(AppState& state, const std::string& preset) {
+  state = stateFromJson(presetJson(preset), state);
+  state.camera.reset();
+}
+
+}  // namespace gimbal::labs

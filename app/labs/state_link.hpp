@@ -1,7 +1,7 @@
 // The browser page's URL fragment, which holds the scene a link opens:
 //   #preset=gunner-80          a preset (assets/presets/)
 //   #state=<base64url JSON>    a state file's JSON, URL-safe base64 without padding
-// Pure text, so it is tested on the desktop (tests/web/state_link_test.cpp).
+// Pure text, so it is tested on the desktop (tests/state/state_link_test.cpp).
 #pragma once
 
 #include <optional>
@@ -9,7 +9,7 @@
 
 #include "state/state.hpp"
 
-namespace gimbal::web {
+namespace gimbal::labs {
 
 // "state=..." for the state's JSON (stateToJson), ready to follow a '#'.
 std::string stateFragment(const AppState& state);
@@ -24,4 +24,4 @@ std::optional<AppState> stateFromFragment(const std::string& fragment, const App
 std::string encodeBase64Url(const std::string& bytes);
 std::optional<std::string> decodeBase64Url(const std::string& text);
 
-}  // namespace gimbal::web
+}  // namespace gimbal::labs

@@ -1,12 +1,12 @@
-#include "web/state_link.hpp"
+#include "labs/state_link.hpp"
 
 #include <cstdint>
 #include <string_view>
 
+#include "labs/state_file.hpp"
 #include "state/presets.hpp"
-#include "state/state_json.hpp"
 
-namespace gimbal::web {
+namespace gimbal::labs {
 
 namespace {
 
@@ -84,4 +84,4 @@ std::optional<AppState> stateFromFragment(const std::string& fragment, const App
   return stateFromJson(json, base);  // which validates it
 }
 
-}  // namespace gimbal::web
+}  // namespace gimbal::labs
