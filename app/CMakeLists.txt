@@ -17,8 +17,13 @@ endfunction()
 add_library(gimbal_files STATIC files/atomic_file.cpp)
 target_include_directories(gimbal_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Untrusted text made safe to echo in a one-line message.
-add_library(gimbal_text STATIC text/printable.cpp)
+add_library(gimbal_text STATIC text/printable.cpp text/number_text.cpp)
 target_include_directories(gimbal_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Rotations typed by a person, checked and repaired the same way everywhere.
+add_library(gimbal_rotation_input STATIC rotation_input/rotation_input.cpp)
+target_include_directories(gimbal_rotation_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gimbal_rotation_input PUBLIC gimbal_core PRIVATE gimbal_text)
 
 add_subdirectory(scene)
 add_subdirectory(ui)
@@ -38,7 +43,8 @@ add_library(gimbal_state STATIC
 target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gimbal_state
-  PUBLIC gimbal_core gimbal_scene gimbal_text nlohmann_json::nlohmann_json)
+  PUBLIC gimbal_core gimbal_scene gimbal_text nlohmann_json::nlohmann_json
+  PRIVATE gimbal_rotation_input)
 add_library(gimbal_labs STATIC ${LAB_SOURCES})
 target_include_directories(gimbal_labs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gimbal_labs
@@ -59,6 +65,6 @@ add_executable(gimbal-lab
   cli/simulate.cpp
   cli/snapshot.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_window
-                                         CLI11::CLI11)
+                                         gimbal_rotation_input CLI11::CLI11)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

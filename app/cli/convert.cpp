@@ -17,15 +17,10 @@
 #include "core/euler.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
+#include "rotation_input/rotation_input.hpp"
 
 namespace gimbal::cli {
 namespace {
-
-// Slide values are a little off: up to this deviation the input is repaired with a
-// warning; beyond it, only with --orthonormalize / --normalize.
-constexpr double kRepairLimit = 0.01;
-// Deviations below this are rounding in the typed digits and not worth a warning.
-constexpr double kWarnThreshold = 1e-9;
 
 enum class Kind { Matrix, Euler, Quaternion, AxisAngle, Equivalents };
 
@@ -35,9 +30,12 @@ struct KindSpec {
   bool allSequences = false;  // Kind::Equivalents of all 24
 };
 
-EulerSequence parseSequence(const std::string& seq) {
-  if (auto parsed = EulerSequence::parse(seq)) return *parsed;
-  throw UsageError("unknown Euler sequence '" + seq + "'; valid: " + EulerSequence::allNamesText());
+EulerSequence parseSequence(const std::string& name) {
+  try {
+    return rotation_input::parseSequence(name);
+  } catch (const rotation_input::InputError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 KindSpec parseKind(const std::string& text) {
@@ -81,69 +79,49 @@ struct ConvertOptions {
   bool normalize = false;
 };
 
-// An angle as typed, in radians. Degrees are first reduced modulo 360, which is exact, so
-// that 2^100 degrees is the 16° it is and not the rounding error of 2^100·π/180.
+// An angle as typed, in radians (degrees reduced modulo 360 first: rotation_input.hpp).
 double toRadians(double angle, const ConvertOptions& opt) {
-  return opt.radians ? angle : deg2rad(std::remainder(angle, 360.0));
+  return opt.radians ? angle : rotation_input::degreesToRadians(angle);
+}
+
+template <class T>
+T repaired(const rotation_input::Repaired<T>& input) {
+  if (input.warning) std::cerr << "warning: " << *input.warning << '\n';
+  return input.value;
 }
 
 // The input, checked and repaired, as the active matrix R. Norms and the determinant's sign
 // are taken scaled, so any finite nonzero input, 1e-300 or 1e300, gives its rotation.
 Eigen::Matrix3d readRotation(const KindSpec& from, const std::vector<double>& v,
                              const ConvertOptions& opt) {
-  switch (from.kind) {
-    case Kind::Matrix: {
-      Eigen::Matrix3d m;
-      m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
-      if (!hasPositiveDeterminant(m)) {
-        // At extreme magnitudes det M itself underflows to 0 or overflows to NaN.
-        const double det = m.determinant();
-        throw UsageError("the matrix has det " +
-                         (std::isfinite(det) && det != 0.0 ? formatMeasure(det) + " " : "") +
-                         "<= 0: a reflection, not a rotation");
+  using namespace rotation_input;
+  try {
+    switch (from.kind) {
+      case Kind::Matrix: {
+        Eigen::Matrix3d m;
+        m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+        const Eigen::Matrix3d R = repaired(readMatrix(
+            m, {opt.orthonormalize, "; pass --orthonormalize to use the nearest rotation"}));
+        return opt.passive ? Eigen::Matrix3d(R.transpose()) : R;
       }
-      const double off = orthonormalityError(m);
-      if (off > kRepairLimit && !opt.orthonormalize) {
-        throw UsageError("the matrix is off orthonormal by " + formatMeasure(off) +
-                         " (max |M^T M - I|); pass --orthonormalize to use the nearest rotation");
+      case Kind::Euler:
+        return eulerToMatrix(
+            from.sequence,
+            Eigen::Vector3d(toRadians(v[0], opt), toRadians(v[1], opt), toRadians(v[2], opt)));
+      case Kind::Quaternion: {
+        const Eigen::Vector4d e = opt.scalarFirst ? Eigen::Vector4d(v[1], v[2], v[3], v[0])
+                                                  : Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+        return repaired(readQuaternion(
+                            e, {opt.normalize, "; pass --normalize to scale it to unit length"}))
+            .toActive();
       }
-      if (off > kWarnThreshold) {
-        std::cerr << "warning: the matrix is off orthonormal by " << formatMeasure(off)
-                  << " (max |M^T M - I|); using the nearest rotation\n";
-        m = nearestRotation(m);
-      }
-      return opt.passive ? Eigen::Matrix3d(m.transpose()) : m;
+      case Kind::AxisAngle:
+        return readAxisAngle(Eigen::Vector3d(v[0], v[1], v[2]), toRadians(v[3], opt)).toActive();
+      case Kind::Equivalents:
+        break;  // refused as an input by runConvert
     }
-    case Kind::Euler:
-      return eulerToMatrix(
-          from.sequence,
-          Eigen::Vector3d(toRadians(v[0], opt), toRadians(v[1], opt), toRadians(v[2], opt)));
-    case Kind::Quaternion: {
-      const EulerParams q =
-          EulerParams::fromVector(opt.scalarFirst ? Eigen::Vector4d(v[1], v[2], v[3], v[0])
-                                                  : Eigen::Vector4d(v[0], v[1], v[2], v[3]));
-      const double norm = q.norm();
-      if (norm == 0.0) throw UsageError("the zero quaternion is not a rotation");
-      const double off = std::abs(norm - 1.0);
-      if (off > kRepairLimit && !opt.normalize) {
-        throw UsageError("the quaternion's norm is " + formatMeasure(norm) +
-                         ", not 1; pass --normalize to scale it to unit length");
-      }
-      if (off > kWarnThreshold) {
-        std::cerr << "warning: the quaternion's norm is " << formatMeasure(norm) << " (off by "
-                  << formatMeasure(off) << "); normalising it\n";
-      }
-      return q.normalized().toActive();
-    }
-    case Kind::AxisAngle: {
-      const Eigen::Vector3d axis(v[0], v[1], v[2]);
-      if (axis == Eigen::Vector3d::Zero()) {
-        throw UsageError("the axis of an axis-angle must be nonzero");
-      }
-      return EulerParams::fromAxisAngle(axis, toRadians(v[3], opt)).toActive();
-    }
-    case Kind::Equivalents:
-      break;  // refused as an input by runConvert
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
   }
   return Eigen::Matrix3d::Identity();
 }

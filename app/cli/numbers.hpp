@@ -4,6 +4,8 @@
 #include <initializer_list>
 #include <string>
 
+#include "text/number_text.hpp"
+
 namespace gimbal::cli {
 
 // A finite decimal number, or UsageError naming the offending text (covers "abc", "1x",
@@ -11,12 +13,7 @@ namespace gimbal::cli {
 // and a value too small even for those, such as 1e-400, is read as 0.
 double parseFiniteNumber(const std::string& text);
 
-// Fixed 7 decimals, −0 printed as 0, for people.
-std::string formatNumber(double value);
-// Numbers in aligned columns, each formatNumber'd and right-aligned.
+// Numbers in aligned columns, each formatNumber'd (text/number_text.hpp) and right-aligned.
 std::string formatRow(std::initializer_list<double> values);
-// A deviation or norm in a message: formatNumber, except that a magnitude below 1e-6 (which
-// 7 decimals would show as 0.0000000) or of 1e6 and more is shown in scientific notation.
-std::string formatMeasure(double value);
 
 }  // namespace gimbal::cli

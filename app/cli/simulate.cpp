@@ -21,6 +21,7 @@
 #include "core/platform.hpp"
 #include "core/quaternion.hpp"
 #include "core/rate_comparison.hpp"
+#include "rotation_input/rotation_input.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::cli {
@@ -28,8 +29,6 @@ namespace {
 
 // 10⁷ steps of the rate comparison take about 8 s here; more is a typo, not a lesson.
 constexpr double kMaxSteps = 1e7;
-// As `convert` does: a quaternion typed from a slide may be off unit length by this much.
-constexpr double kQuaternionRepairLimit = 0.01;
 
 // The shortest text that reads back as the same double, so that tests can compare with the
 // library bit for bit.
@@ -51,9 +50,11 @@ Eigen::Vector3d vector3(const std::vector<std::string>& texts) {
 }
 
 EulerSequence readSequence(const std::string& name) {
-  if (const std::optional<EulerSequence> seq = EulerSequence::parse(name)) return *seq;
-  throw UsageError("unknown Euler sequence " + quoteValue(name) +
-                   "; valid: " + EulerSequence::allNamesText());
+  try {
+    return rotation_input::parseSequence(name);
+  } catch (const rotation_input::InputError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // --- the sample stream --------------------------------------------------------------------
@@ -262,21 +263,20 @@ EulerAttitude readEuler(const std::string& option, const std::vector<std::string
 // `axis-angle X Y Z DEG`, `quaternion E1 E2 E3 E4` (scalar last) or `euler:SEQ A B C`.
 EulerParams readAttitude(const std::string& option, const std::vector<std::string>& tokens) {
   const std::string& kind = tokens[0];
-  if (kind == "axis-angle") {
-    const std::vector<double> v = parseNumbers(kindNumbers(option, tokens, 4));
-    const Eigen::Vector3d axis(v[0], v[1], v[2]);
-    if (axis.norm() == 0.0)
-      throw UsageError(option + ": the axis of an axis-angle must be nonzero");
-    return EulerParams::fromAxisAngle(axis, deg2rad(v[3]));
-  }
-  if (kind == "quaternion") {
-    const std::vector<double> v = parseNumbers(kindNumbers(option, tokens, 4));
-    const Eigen::Vector4d e(v[0], v[1], v[2], v[3]);
-    if (std::abs(e.norm() - 1.0) > kQuaternionRepairLimit) {
-      throw UsageError(option + ": the quaternion's norm is " + formatNumber(e.norm()) +
-                       ", not 1 (within 0.01 of 1 it is normalised)");
+  try {
+    if (kind == "axis-angle") {
+      const std::vector<double> v = parseNumbers(kindNumbers(option, tokens, 4));
+      return rotation_input::readAxisAngle(Eigen::Vector3d(v[0], v[1], v[2]), deg2rad(v[3]));
     }
-    return EulerParams::fromVector(e.normalized());
+    if (kind == "quaternion") {
+      const std::vector<double> v = parseNumbers(kindNumbers(option, tokens, 4));
+      // Repaired without a warning: the run's rows show the quaternion it starts from.
+      return rotation_input::readQuaternion(Eigen::Vector4d(v[0], v[1], v[2], v[3]),
+                                            {false, " (within 0.01 of 1 it is normalised)"})
+          .value;
+    }
+  } catch (const rotation_input::InputError& e) {
+    throw UsageError(option + ": " + e.what());
   }
   if (isEulerKind(kind)) {
     const EulerAttitude e = readEuler(option, tokens);

@@ -20,6 +20,7 @@
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
 #include "render/headless_renderer.hpp"
+#include "rotation_input/rotation_input.hpp"
 #include "scene/high_contrast.hpp"
 #include "state/presets.hpp"
 #include "text/printable.hpp"
@@ -136,21 +137,19 @@ AppState resolveState(const SnapshotOptions& opt) {
     if (opt.azimuth) parameterOf(labs.of("gunner"), "azimuth")->field(s) = *opt.azimuth;
     if (opt.elevation) parameterOf(labs.of("gunner"), "elevation")->field(s) = *opt.elevation;
     if (!opt.euler.empty()) {
-      const auto sequence = EulerSequence::parse(opt.euler[0]);
-      if (!sequence) {
-        throw UsageError("unknown Euler sequence " + quoteValue(opt.euler[0]) +
-                         "; valid: " + EulerSequence::allNamesText());
-      }
+      const EulerSequence sequence = rotation_input::parseSequence(opt.euler[0]);
       const nlohmann::json angles = {parseFiniteNumber(opt.euler[1]),
                                      parseFiniteNumber(opt.euler[2]),
                                      parseFiniteNumber(opt.euler[3])};
-      labs.of("gimbal").readSection({{"sequence", sequence->name()}, {"angles", angles}}, s);
+      labs.of("gimbal").readSection({{"sequence", sequence.name()}, {"angles", angles}}, s);
     }
     if (opt.noUi) s.showPanels = false;
     labs::validateState(s);
   } catch (const StateError& e) {
     throw UsageError(e.what());
   } catch (const PresetError& e) {
+    throw UsageError(e.what());
+  } catch (const rotation_input::InputError& e) {
     throw UsageError(e.what());
   }
   return s;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "rotation_input/rotation_input.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::json_fields {
@@ -109,13 +110,11 @@ double readNumber(const Json& value, const std::string& where) {
 
 EulerSequence readSequence(const Json& value, const std::string& where) {
   if (!value.is_string()) throw StateError(where + " must be a string");
-  const std::string text = value.get<std::string>();
-  const auto parsed = EulerSequence::parse(text);
-  if (!parsed) {
-    throw StateError("unknown Euler sequence " + quoteValue(text) +
-                     "; valid: " + EulerSequence::allNamesText());
+  try {
+    return rotation_input::parseSequence(value.get<std::string>());
+  } catch (const rotation_input::InputError& e) {
+    throw StateError(e.what());
   }
-  return *parsed;
 }
 
 void readIfPresent(const Json& object, const char* key, const std::string& where, double& out) {

@@ -584,7 +584,7 @@ INSTANTIATE_TEST_SUITE_P(
                  words(kControl + kGains + kRun + "--desired quaternion 0 0 0 1.2"),
                  "the quaternion's norm is 1.2000000"},
         BadInput{"ZeroQuaternion", words(kControl + kGains + kRun + "--desired quaternion 0 0 0 0"),
-                 "the quaternion's norm is 0.0000000"},
+                 "--desired: the zero quaternion is not a rotation"},
         BadInput{"UnknownKind", words(kControl + kGains + kRun + "--desired rodrigues 0 0 1 5"),
                  "--desired: unknown kind 'rodrigues'"},
         BadInput{"UnknownDesiredSequence",

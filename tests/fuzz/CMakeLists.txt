@@ -14,7 +14,7 @@ endfunction()
 
 # The convert command line, through the same CLI11 set-up as gimbal-lab's main.
 gimbal_fuzzer(convert SOURCES ${FUZZ_APP}/cli/convert.cpp ${FUZZ_APP}/cli/numbers.cpp
-  LIBS gimbal_core gimbal_text CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS gimbal_core gimbal_text gimbal_rotation_input CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The state file parser, and what it accepts saves and loads back.
 gimbal_fuzzer(state LIBS gimbal_labs)
 # The layout file parser (layout.cpp alone: the rest of the window needs GLFW).

@@ -1,0 +1,24 @@
+#include "text/number_text.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace gimbal {
+
+std::string formatNumber(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.7f", value);
+  const std::string text = buffer;
+  // Rounding can leave "-0.0000000"; a sign on zero only confuses a reader.
+  return text.find_first_not_of("-0.") == std::string::npos ? text.substr(text[0] == '-') : text;
+}
+
+std::string formatMeasure(double value) {
+  const double magnitude = std::abs(value);
+  if (magnitude == 0.0 || (magnitude >= 1e-6 && magnitude < 1e6)) return formatNumber(value);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2e", value);
+  return buffer;
+}
+
+}  // namespace gimbal
