@@ -63,7 +63,8 @@ add_executable(gimbal-lab
   cli/convert.cpp
   cli/numbers.cpp
   cli/simulate.cpp
-  cli/snapshot.cpp)
+  cli/snapshot.cpp
+  cli/window_command.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_window
                                          gimbal_rotation_input CLI11::CLI11)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.

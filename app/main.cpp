@@ -11,8 +11,8 @@
 #include "cli/errors.hpp"
 #include "cli/simulate.hpp"
 #include "cli/snapshot.hpp"
+#include "cli/window_command.hpp"
 #include "text/printable.hpp"
-#include "window/window_command.hpp"
 
 namespace {
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/errors.hpp"
+#include "cli/image_size.hpp"
 #include "cli/numbers.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
@@ -29,8 +30,6 @@
 namespace gimbal::cli {
 namespace {
 
-constexpr int kMinSize = 16;
-constexpr int kMaxSize = 8192;
 constexpr int kMaxSweepFrames = 10000;
 
 struct SnapshotOptions {
@@ -202,12 +201,7 @@ void runSnapshot(const SnapshotOptions& opt) {
   }
   if (opt.output.empty())
     throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
-  for (int size : {opt.width, opt.height}) {
-    if (size < kMinSize || size > kMaxSize) {
-      throw UsageError("--width and --height must be within " + std::to_string(kMinSize) + ".." +
-                       std::to_string(kMaxSize) + ", got " + std::to_string(size));
-    }
-  }
+  for (int size : {opt.width, opt.height}) checkImageSize(size);
   platform::Backend backend;
   if (!platform::parseBackend(opt.backend, backend)) {
     throw UsageError("unknown backend " + quoteValue(opt.backend) + "; valid: osmesa, egl, auto");

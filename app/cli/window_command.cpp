@@ -1,4 +1,4 @@
-#include "window/window_command.hpp"
+#include "cli/window_command.hpp"
 
 #include <unistd.h>
 
@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "cli/errors.hpp"
+#include "cli/image_size.hpp"
 #include "labs/state_file.hpp"
 #include "state/presets.hpp"
 #include "window/layout.hpp"
@@ -19,8 +20,6 @@ namespace gimbal::cli {
 
 namespace {
 
-constexpr int kMinSize = 16;
-constexpr int kMaxSize = 8192;
 // --frames: ImGui needs 3 frames to settle; the caps only stop a typo from running for hours.
 constexpr int kMinFrames = 3;
 constexpr int kMaxFrames = 10000;
@@ -82,10 +81,7 @@ void runWindowCommand(const Options& opt) {
     throw UsageError(e.what());
   }
   for (const auto& size : {opt.width, opt.height}) {
-    if (size && (*size < kMinSize || *size > kMaxSize)) {
-      throw UsageError("--width and --height must be within " + std::to_string(kMinSize) + ".." +
-                       std::to_string(kMaxSize) + ", got " + std::to_string(*size));
-    }
+    if (size) checkImageSize(*size);
   }
   if (opt.scale && !(*opt.scale >= window::kMinFontScale && *opt.scale <= window::kMaxFontScale)) {
     throw UsageError("--scale must be within 0.5..3");
