@@ -62,7 +62,14 @@ add_executable(gimbal-lab
   main.cpp
   cli/convert.cpp
   cli/numbers.cpp
-  cli/simulate.cpp
+  cli/simulate/control.cpp
+  cli/simulate/inputs.cpp
+  cli/simulate/interpolate.cpp
+  cli/simulate/platform.cpp
+  cli/simulate/rates.cpp
+  cli/simulate/run_options.cpp
+  cli/simulate/samples.cpp
+  cli/simulate/simulate.cpp
   cli/snapshot.cpp
   cli/window_command.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_window

@@ -1,0 +1,45 @@
+#include "cli/simulate/run_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include "cli/errors.hpp"
+#include "cli/numbers.hpp"
+#include "cli/simulate/samples.hpp"
+#include "core/attitude.hpp"
+
+namespace gimbal::cli::simulate {
+namespace {
+
+// 10⁷ steps of the rate comparison take about 8 s here; more is a typo, not a lesson.
+constexpr double kMaxSteps = 1e7;
+
+}  // namespace
+
+void addFormatOptions(CLI::App* cmd, bool& csv, bool& json) {
+  auto* csvFlag = cmd->add_flag("--csv", csv, "CSV with a header row (the default)");
+  cmd->add_flag("--json", json, "one JSON object, {\"samples\": [...]}")->excludes(csvFlag);
+}
+
+void addRunOptions(CLI::App* cmd, RunOptions& run) {
+  cmd->add_option("--step", run.step, "the time step h, seconds (> 0)")->required();
+  cmd->add_option("--duration", run.duration, "the time T to simulate, seconds (> 0)")->required();
+  cmd->add_option("--every", run.every,
+                  "print every Nth step (default 1); the last is printed too");
+  addFormatOptions(cmd, run.csv, run.json);
+}
+
+Timing readTiming(const RunOptions& run) {
+  const double h = parseFiniteNumber(run.step);
+  const double duration = parseFiniteNumber(run.duration);
+  if (h <= 0.0) throw UsageError("--step must be > 0 seconds, got " + run.step);
+  if (duration <= 0.0) throw UsageError("--duration must be > 0 seconds, got " + run.duration);
+  if (run.every < 1) throw UsageError("--every must be >= 1, got " + std::to_string(run.every));
+  const double steps = stepCount(h, duration);
+  if (steps > kMaxSteps) {
+    throw UsageError("--duration / --step is " + exactText(steps) +
+                     " steps; at most 10000000 are allowed");
+  }
+  return {h, static_cast<long>(steps), run.every};
+}
+
+}  // namespace gimbal::cli::simulate
