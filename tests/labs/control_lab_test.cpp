@@ -79,7 +79,7 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
   c.law = ControlLaw::SignEta;
   c.h = 0.005;
   c.duration = 50.0;
-  c.t = 12.25;
+  c.time = 12.25;
   c.compare = true;
   const ControlState loaded =
       labs::stateFromJson(labs::stateToJson(s), AppState{}).section<ControlState>();
@@ -95,7 +95,7 @@ TEST(ControlState, EveryFieldRoundTripsThroughTheStateFile) {
   EXPECT_EQ(loaded.law, ControlLaw::SignEta);
   EXPECT_EQ(loaded.h, c.h);
   EXPECT_EQ(loaded.duration, c.duration);
-  EXPECT_EQ(loaded.t, c.t);
+  EXPECT_EQ(loaded.time, c.time);
   EXPECT_TRUE(loaded.compare);
 }
 
@@ -182,7 +182,7 @@ TEST(ControlState, NonFiniteValuesAreRejected) {
       [&](ControlState& c) { c.start.angleDeg = nan; },
       [&](ControlState& c) { c.startRates[0] = inf; },
       [&](ControlState& c) { c.desired.angleDeg = inf; },
-      [&](ControlState& c) { c.t = nan; },
+      [&](ControlState& c) { c.time = nan; },
   };
   for (std::size_t i = 0; i < breaks.size(); ++i) {
     AppState s = controlState();
@@ -195,9 +195,9 @@ TEST(ControlState, NonFiniteValuesAreRejected) {
 
 TEST(ControlRuns, ScrubbingTheTimeOrComparingKeepsTheRun) {
   AppState s = controlState();
-  s.section<ControlState>().t = 5.0;
+  s.section<ControlState>().time = 5.0;
   const std::unique_ptr<LabView> first = lab().view(s);
-  s.section<ControlState>().t = 20.0;
+  s.section<ControlState>().time = 20.0;
   s.section<ControlState>().compare = true;
   const std::unique_ptr<LabView> later = lab().view(s);
   EXPECT_EQ(modelOf(*first).run, modelOf(*later).run);
@@ -230,7 +230,7 @@ TEST(ControlRuns, TheCachedRunHasTheBitsOfAFreshRun) {
 TEST(ControlRuns, TheFrameAtTimeTIsTheLastSampleOfAFreshRunToT) {
   AppState s = controlState();
   for (double t : {0.0, 0.005, 7.3, 16.0, 30.0}) {
-    s.section<ControlState>().t = t;
+    s.section<ControlState>().time = t;
     const std::unique_ptr<LabView> view = lab().view(s);
     const SimulationSample& shown = modelOf(*view).now();
     const SimulationResult fresh =
@@ -320,12 +320,12 @@ TEST(ControlPlay, RunsTheTimeAtWallClockSpeedAndStopsAtTheEnd) {
   AppState s = controlState();
   player.setPlaying(s, true);
   player.step(s, 12.5, {});
-  EXPECT_EQ(s.section<ControlState>().t, 12.5);
+  EXPECT_EQ(s.section<ControlState>().time, 12.5);
   player.step(s, 100.0, {});
-  EXPECT_EQ(s.section<ControlState>().t, s.section<ControlState>().duration);
+  EXPECT_EQ(s.section<ControlState>().time, s.section<ControlState>().duration);
   EXPECT_FALSE(player.playing());
   player.setPlaying(s, true);  // at the end, play starts the run again
-  EXPECT_EQ(s.section<ControlState>().t, 0.0);
+  EXPECT_EQ(s.section<ControlState>().time, 0.0);
 }
 
 // --- the scene --------------------------------------------------------------------------
@@ -346,13 +346,13 @@ TEST(ControlScene, TheGhostAppearsOnlyWhenTheDesiredAttitudeDiffers) {
   s.section<ControlState>().start = {{1.0, 1.0, 0.0}, 30.0};
   s.section<ControlState>().desired = s.section<ControlState>().start;
   for (double t : {0.0, 15.0}) {
-    s.section<ControlState>().t = t;
+    s.section<ControlState>().time = t;
     EXPECT_EQ(instancesOf(sceneOf(s), models.desiredGhost), 0u) << t;
   }
   // Arrived: sign(η_e) from 350° is within 0.001° of the target at 30 s.
   s.section<ControlState>() = ControlState{};
   s.section<ControlState>().law = ControlLaw::SignEta;
-  s.section<ControlState>().t = 30.0;
+  s.section<ControlState>().time = 30.0;
   EXPECT_EQ(instancesOf(sceneOf(s), models.desiredGhost), 0u);
   EXPECT_EQ(instancesOf(sceneOf(s), models.otherGhost), 0u);
   s.section<ControlState>().compare = true;  // the plain law is still 1.4° away then
@@ -362,7 +362,7 @@ TEST(ControlScene, TheGhostAppearsOnlyWhenTheDesiredAttitudeDiffers) {
 TEST(ControlScene, TheNosePathGrowsWithTimeAndEndsAtTheNose) {
   AppState s = controlState();
   EXPECT_TRUE(batchTagged(sceneOf(s), kTagNosePath)->vertices.empty());
-  s.section<ControlState>().t = 13.0;
+  s.section<ControlState>().time = 13.0;
   const scene::Scene scene = sceneOf(s);
   const scene::LineBatch* nose = batchTagged(scene, kTagNosePath);
   ASSERT_GE(nose->vertices.size(), 2u);
@@ -376,7 +376,7 @@ TEST(ControlScene, TheNosePathGrowsWithTimeAndEndsAtTheNose) {
 
 TEST(ControlScene, MidUnwindingTheBodySpinsBackAboutZAndTheEigenaxisIsZ) {
   AppState s = controlState();
-  s.section<ControlState>().t = 13.0;
+  s.section<ControlState>().time = 13.0;
   const scene::Scene scene = sceneOf(s);
   // From +350° the plain law turns the long way: ω about −z, the axis of what is left ±z.
   const scene::LineBatch* rate = batchTagged(scene, kTagRate);

@@ -53,7 +53,7 @@ TEST(RatesRun, SeriesHoldTheReferenceAndTheLargestRatesOfEachStride) {
   const RatesRun::Series& series = run.series();
   ASSERT_GT(series.t.size(), 100u);
   EXPECT_LE(series.t.size(), 1201u);
-  EXPECT_DOUBLE_EQ(series.t.back(), s.durationSeconds);
+  EXPECT_DOUBLE_EQ(series.t.back(), s.duration);
   for (std::size_t i = 0; i < series.t.size(); i += 97) {
     const RateSample x = run.sampleAt(series.t[i]);
     EXPECT_EQ(series.eps[3][i], x.reference.toVector()[3]);
@@ -74,16 +74,16 @@ TEST(RatesLab, NearLockTheEulerIntegrationGoesWrongAndFarFromLockAllThreeAgree) 
   const RatesLab lab;
   const AppState near = preset("rates-near-lock");
   const RateSample after =
-      lab.runOf(near.section<RatesState>())->sampleAt(near.section<RatesState>().timeSeconds);
-  EXPECT_GT(near.section<RatesState>().timeSeconds, 1.0);  // shown after the pass at t = 1 s
-  EXPECT_GT(after.errEulerDeg, 2.0);                       // a visible drift
+      lab.runOf(near.section<RatesState>())->sampleAt(near.section<RatesState>().time);
+  EXPECT_GT(near.section<RatesState>().time, 1.0);  // shown after the pass at t = 1 s
+  EXPECT_GT(after.errEulerDeg, 2.0);                // a visible drift
   EXPECT_LT(after.errRk4Deg, 1e-6);
   const RateSample before = lab.runOf(near.section<RatesState>())->sampleAt(0.5);
   EXPECT_LT(before.errEulerDeg, 1e-3);
 
   const AppState regular = preset("rates-regular");
   const RateSample r =
-      lab.runOf(regular.section<RatesState>())->sampleAt(regular.section<RatesState>().timeSeconds);
+      lab.runOf(regular.section<RatesState>())->sampleAt(regular.section<RatesState>().time);
   EXPECT_LT(r.errEulerDeg, 1e-6);
   EXPECT_LT(r.errRk4Deg, 1e-6);
   EXPECT_TRUE(lab.runOf(regular.section<RatesState>())->nearLock().empty());
@@ -101,7 +101,7 @@ TEST(RatesLab, GhostsAppearOnlyWhereAnIntegrationHasDriftedVisibly) {
   EXPECT_EQ(tags(preset("rates-near-lock")), std::vector<std::string>{kTagGhostEuler});
   EXPECT_TRUE(tags(preset("rates-regular")).empty());
   AppState early = preset("rates-near-lock");
-  early.section<RatesState>().timeSeconds = 0.5;
+  early.section<RatesState>().time = 0.5;
   EXPECT_TRUE(tags(early).empty());
 }
 
@@ -113,8 +113,7 @@ TEST(RatesLab, TheNoseTrailEndsAtTheReferencesNose) {
                                   [](const scene::LineBatch& b) { return b.tag == kTagNoseTrail; });
   ASSERT_NE(trail, scene.lines.end());
   ASSERT_GE(trail->vertices.size(), 2u);
-  const RateSample x =
-      RatesRun(s.section<RatesState>()).sampleAt(s.section<RatesState>().timeSeconds);
+  const RateSample x = RatesRun(s.section<RatesState>()).sampleAt(s.section<RatesState>().time);
   const Eigen::Vector3f end = trail->vertices.back().position - gimbal_lab::kGimbalCenter;
   EXPECT_GT(end.normalized().dot(x.reference.toActive().col(0).cast<float>()), 0.99999f);
 }
@@ -122,16 +121,16 @@ TEST(RatesLab, TheNoseTrailEndsAtTheReferencesNose) {
 TEST(RatesLab, PlayRunsTheTimeAtItsSpeedAndStopsAtTheEnd) {
   RatesLab lab;
   AppState s = preset("rates-regular");
-  s.section<RatesState>().timeSeconds = 1.0;
+  s.section<RatesState>().time = 1.0;
   s.section<RatesState>().speed = 2.0;
   lab.setPlaying(s, true);
   lab.step(s, 0.5, {});
-  EXPECT_DOUBLE_EQ(s.section<RatesState>().timeSeconds, 2.0);
+  EXPECT_DOUBLE_EQ(s.section<RatesState>().time, 2.0);
   lab.step(s, 100.0, {});
-  EXPECT_EQ(s.section<RatesState>().timeSeconds, s.section<RatesState>().durationSeconds);
+  EXPECT_EQ(s.section<RatesState>().time, s.section<RatesState>().duration);
   EXPECT_FALSE(lab.playing());
   lab.setPlaying(s, true);  // at the end, play starts the run again
-  EXPECT_EQ(s.section<RatesState>().timeSeconds, 0.0);
+  EXPECT_EQ(s.section<RatesState>().time, 0.0);
 }
 
 TEST(RatesLab, BadValuesInTheSectionAreNamed) {

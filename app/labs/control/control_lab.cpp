@@ -94,7 +94,7 @@ void ControlLab::readSection(const nlohmann::json& c, AppState& state) const {
   }
   readIfPresent(c, "h", "control", s.h);
   readIfPresent(c, "duration", "control", s.duration);
-  readIfPresent(c, "t", "control", s.t);
+  readIfPresent(c, "t", "control", s.time);
   readIfPresent(c, "compare", "control", s.compare);
 }
 
@@ -109,7 +109,7 @@ nlohmann::ordered_json ControlLab::writeSection(const AppState& state) const {
           {"law", lawName(s.law)},
           {"h", s.h},
           {"duration", s.duration},
-          {"t", s.t},
+          {"t", s.time},
           {"compare", s.compare}};
 }
 
@@ -130,7 +130,7 @@ void ControlLab::validate(const AppState& state) const {
     throw StateError("control.duration / control.h is " + numberText(steps) + " steps; at most " +
                      numberText(kMaxSteps) + " are allowed");
   }
-  requireWithin(s.t, 0.0, s.duration, "control.t", " s (the run's duration)");
+  requireWithin(s.time, 0.0, s.duration, "control.t", " s (the run's duration)");
 }
 
 scene::Scene ControlView::scene(const scene::Camera& camera) const {
@@ -154,7 +154,7 @@ std::unique_ptr<LabView> ControlLab::view(const AppState& state) const {
   m.state = state.section<ControlState>();
   m.run = run(m.state, m.state.law);
   if (m.state.compare) m.other = run(m.state, otherLaw(m.state.law));
-  m.index = m.run->indexAt(m.state.t);
+  m.index = m.run->indexAt(m.state.time);
   return std::make_unique<ControlView>(std::move(m), concealed());
 }
 
@@ -173,17 +173,12 @@ scene::Camera ControlLab::presetCamera(CameraView view, const AppState& state, f
 }
 
 const std::vector<Parameter>& ControlLab::parameters() const {
-  static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.section<ControlState>().t; }, 0.0,
-       kMaxDuration},
-  };
+  static const std::vector<Parameter> list = {timeParameter(kMaxDuration)};
   return list;
 }
 
 std::vector<LabKey> ControlLab::keys() {
-  std::vector<LabKey> keys = timeStepKeys(
-      [](AppState& s) -> double& { return s.section<ControlState>().t; },
-      [](const AppState& s) { return s.section<ControlState>().duration; }, kTimeKeyStep);
+  std::vector<LabKey> keys = timeKeys(kTimeKeyStep);
   keys.insert(keys.end(),
               {
                   {'S', false, "S", "law: plain / sign(η_e)",

@@ -8,7 +8,7 @@
 
 #include "labs/control/control_run.hpp"
 #include "labs/lab.hpp"
-#include "labs/sweep.hpp"
+#include "labs/timed_lab.hpp"
 
 namespace gimbal::labs::control {
 
@@ -29,7 +29,7 @@ class ControlView : public LabView {
   Readouts hidden_;
 };
 
-class ControlLab : public Lab {
+class ControlLab : public TimedLab<ControlState> {
  public:
   static constexpr const char* kName = "control";
   const char* name() const override { return kName; }
@@ -50,17 +50,8 @@ class ControlLab : public Lab {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to the end of the run.
-  void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.section<ControlState>().t, state.section<ControlState>().duration,
-                       playing);
-  }
-  bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
-  void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.section<ControlState>().t, state.section<ControlState>().duration, dt);
-  }
-  void stop() override { player_.stop(); }
 
   std::vector<LessonStep> lessonSteps() override;
 
@@ -70,7 +61,6 @@ class ControlLab : public Lab {
  private:
   // Views are const, and the runs they share are the lab's own.
   mutable RunCache cache_;
-  TimePlayer player_;
 };
 
 }  // namespace gimbal::labs::control

@@ -127,7 +127,7 @@ std::vector<LessonStep> ControlLab::lessonSteps() {
       {"Attitude control", "V never increases",
        "The plain law u = −K_d ω − k ε_e makes dV/dt = −ωᵀK_dω ≤ 0: V never increases. Why does "
        "that not prove the body takes the short way?",
-       [](AppState& s) { exampleAt(s).t = 16.0; }, nullptr,
+       [](AppState& s) { exampleAt(s).time = 16.0; }, nullptr,
        [](const AppState&, const LabView& v) { lyapunovAnswer(ControlView::of(v)); }},
       {"Attitude control", "350° about z",
        "The body starts 350° about z from the desired attitude. How far does the plain law turn "

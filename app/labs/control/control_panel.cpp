@@ -150,11 +150,11 @@ void drawControls(ControlState& s, Widgets& widgets) {
                  logarithmic);
   widgets.number("run", "duration", s.duration, 1.0, std::min(kMaxDuration, s.h * kMaxSteps),
                  "%.0f s");
-  s.t = std::min(s.t, s.duration);
-  widgets.number("t", "time", s.t, 0.0, s.duration, "%.2f s");
+  s.time = std::min(s.time, s.duration);
+  widgets.number("t", "time", s.time, 0.0, s.duration, "%.2f s");
   ImGui::SameLine();
   if (ImGui::Button("t = 0")) {
-    s.t = 0.0;
+    s.time = 0.0;
     widgets.changed = true;
   }
 }

@@ -86,7 +86,7 @@ struct ControlModel {
   ControlState state;
   std::shared_ptr<const ControlRun> run;
   std::shared_ptr<const ControlRun> other;  // null unless state.compare
-  std::size_t index = 0;                    // run->indexAt(state.t), and the same in other
+  std::size_t index = 0;                    // run->indexAt(state.time), and the same in other
 
   const SimulationSample& now() const { return run->sample(index); }
   const SimulationSample* otherNow() const { return other ? &other->sample(index) : nullptr; }

@@ -31,7 +31,7 @@ struct ControlState {
   ControlLaw law = ControlLaw::Plain;
   double h = 0.01;         // the RK4 step, s
   double duration = 30.0;  // the run's length, s
-  double t = 0.0;          // the time shown, within [0, duration]
+  double time = 0.0;       // the time shown, within [0, duration] (the file's "t")
   bool compare = false;    // also run the other law and show it as a second ghost
 
   Eigen::Vector3d kdDiagonal() const { return kdPerAxis ? kd : Eigen::Vector3d::Constant(kd[0]); }

@@ -101,11 +101,6 @@ void InterpolateLab::validate(const AppState& state) const {
   }
 }
 
-std::shared_ptr<const InterpolationRun> InterpolateLab::runOf(const InterpolateState& state) const {
-  if (!run_ || !run_->matches(state)) run_ = std::make_shared<const InterpolationRun>(state);
-  return run_;
-}
-
 std::unique_ptr<LabView> InterpolateLab::view(const AppState& state) const {
   return std::make_unique<InterpolateView>(
       modelOf(state.section<InterpolateState>(), runOf(state.section<InterpolateState>())),
@@ -128,17 +123,12 @@ scene::Camera InterpolateLab::presetCamera(CameraView view, const AppState& stat
 }
 
 const std::vector<Parameter>& InterpolateLab::parameters() const {
-  static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.section<InterpolateState>().time; }, 0.0,
-       kMaxDuration},
-  };
+  static const std::vector<Parameter> list = {timeParameter(kMaxDuration)};
   return list;
 }
 
 std::vector<LabKey> InterpolateLab::keys() {
-  std::vector<LabKey> keys = timeStepKeys(
-      [](AppState& s) -> double& { return s.section<InterpolateState>().time; },
-      [](const AppState& s) { return s.section<InterpolateState>().duration; }, kTimeKeyStep);
+  std::vector<LabKey> keys = timeKeys(kTimeKeyStep);
   keys.insert(keys.end(), {
                               {'W', false, "W", "short way: flip q_B on / off",
                                [](AppState& s) {

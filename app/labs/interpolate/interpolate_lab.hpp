@@ -8,7 +8,7 @@
 
 #include "labs/interpolate/interpolate_run.hpp"
 #include "labs/lab.hpp"
-#include "labs/sweep.hpp"
+#include "labs/timed_lab.hpp"
 
 namespace gimbal::labs::interpolation {
 
@@ -28,7 +28,7 @@ class InterpolateView : public LabView {
   Readouts hidden_;
 };
 
-class InterpolateLab : public Lab {
+class InterpolateLab : public TimedLab<InterpolateState> {
  public:
   static constexpr const char* kName = "interpolate";
   const char* name() const override { return kName; }
@@ -49,29 +49,20 @@ class InterpolateLab : public Lab {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the paths at wall-clock speed, from the time shown to B.
-  void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.section<InterpolateState>().time,
-                       state.section<InterpolateState>().duration, playing);
-  }
-  bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "paths"; }
   const char* playDescription() const override {
     return "the paths from A to B at wall-clock speed";
   }
-  void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.section<InterpolateState>().time, state.section<InterpolateState>().duration,
-                 dt);
-  }
-  void stop() override { player_.stop(); }
 
   std::vector<LessonStep> lessonSteps() override;
 
   // The run of `state`, kept while only the time shown or what is shown changes.
-  std::shared_ptr<const InterpolationRun> runOf(const InterpolateState& state) const;
+  std::shared_ptr<const InterpolationRun> runOf(const InterpolateState& state) const {
+    return run_.of(state);
+  }
 
  private:
-  TimePlayer player_;
-  mutable std::shared_ptr<const InterpolationRun> run_;  // the last run built
+  LastRun<InterpolationRun> run_;
 };
 
 }  // namespace gimbal::labs::interpolation

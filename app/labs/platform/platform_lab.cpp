@@ -87,11 +87,6 @@ void PlatformLab::validate(const AppState& state) const {
   }
 }
 
-std::shared_ptr<const PlatformRun> PlatformLab::runOf(const PlatformState& state) const {
-  if (!run_ || !run_->matches(state)) run_ = std::make_shared<const PlatformRun>(state);
-  return run_;
-}
-
 std::unique_ptr<LabView> PlatformLab::view(const AppState& state) const {
   PlatformModel m;
   m.state = state.section<PlatformState>();
@@ -116,17 +111,12 @@ scene::Camera PlatformLab::presetCamera(CameraView view, const AppState& state,
 }
 
 const std::vector<Parameter>& PlatformLab::parameters() const {
-  static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.section<PlatformState>().time; }, 0.0,
-       kMaxDuration},
-  };
+  static const std::vector<Parameter> list = {timeParameter(kMaxDuration)};
   return list;
 }
 
 std::vector<LabKey> PlatformLab::keys() {
-  std::vector<LabKey> keys = timeStepKeys(
-      [](AppState& s) -> double& { return s.section<PlatformState>().time; },
-      [](const AppState& s) { return s.section<PlatformState>().duration; }, kTimeKeyStep);
+  std::vector<LabKey> keys = timeKeys(kTimeKeyStep);
   keys.insert(keys.end(),
               {
                   {'G', false, "G", "show: 3 gimbals / 4 gimbals",

@@ -9,7 +9,7 @@
 
 #include "labs/lab.hpp"
 #include "labs/platform/platform_run.hpp"
-#include "labs/sweep.hpp"
+#include "labs/timed_lab.hpp"
 
 namespace gimbal::labs::inertial {
 
@@ -26,7 +26,7 @@ class PlatformLabView : public LabView {
   PlatformModel model_;
 };
 
-class PlatformLab : public Lab {
+class PlatformLab : public TimedLab<PlatformState> {
  public:
   static constexpr const char* kName = "platform";
   const char* name() const override { return kName; }
@@ -47,26 +47,18 @@ class PlatformLab : public Lab {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to its end.
-  void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.section<PlatformState>().time, state.section<PlatformState>().duration,
-                       playing);
-  }
-  bool playing() const override { return player_.playing(); }
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
-  void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.section<PlatformState>().time, state.section<PlatformState>().duration, dt);
-  }
-  void stop() override { player_.stop(); }
 
   std::vector<LessonStep> lessonSteps() override;
 
   // The run of `state`, kept while only the time shown or the view changes.
-  std::shared_ptr<const PlatformRun> runOf(const PlatformState& state) const;
+  std::shared_ptr<const PlatformRun> runOf(const PlatformState& state) const {
+    return run_.of(state);
+  }
 
  private:
-  TimePlayer player_;
-  mutable std::shared_ptr<const PlatformRun> run_;  // the last run built
+  LastRun<PlatformRun> run_;
 };
 
 }  // namespace gimbal::labs::inertial

@@ -24,14 +24,14 @@ constexpr double kMinStep = 0.001, kMaxStep = 0.1;
 constexpr double kMaxDuration = 120.0;
 constexpr double kMaxSteps = 120000.0;
 constexpr double kMinSpeed = 0.1, kMaxSpeed = 10.0;
+// The ',' and '.' keys step the time shown by this much: a tenth of the second that the
+// pass near lock takes.
+constexpr double kTimeKeyStep = 0.1;
 
 }  // namespace
 
 RatesView::RatesView(const RatesState& state, std::shared_ptr<const RatesRun> run, Readouts hidden)
-    : state_(state),
-      run_(std::move(run)),
-      sample_(run_->sampleAt(state.timeSeconds)),
-      hidden_(hidden) {}
+    : state_(state), run_(std::move(run)), sample_(run_->sampleAt(state.time)), hidden_(hidden) {}
 
 scene::Scene RatesView::scene(const scene::Camera& camera) const {
   return buildScene(state_, sample_, *run_, camera);
@@ -50,8 +50,8 @@ void RatesLab::readSection(const nlohmann::json& r, AppState& state) const {
   if (r.contains("sequence")) s.sequence = readSequence(r["sequence"], "rates.sequence");
   if (r.contains("start")) readVector(r["start"], "rates.start", s.startDeg);
   readIfPresent(r, "step", "rates", s.stepSeconds);
-  readIfPresent(r, "duration", "rates", s.durationSeconds);
-  readIfPresent(r, "time", "rates", s.timeSeconds);
+  readIfPresent(r, "duration", "rates", s.duration);
+  readIfPresent(r, "time", "rates", s.time);
   readIfPresent(r, "speed", "rates", s.speed);
 }
 
@@ -62,8 +62,8 @@ nlohmann::ordered_json RatesLab::writeSection(const AppState& state) const {
           {"sequence", s.sequence.name()},
           {"start", array(s.startDeg)},
           {"step", s.stepSeconds},
-          {"duration", s.durationSeconds},
-          {"time", s.timeSeconds},
+          {"duration", s.duration},
+          {"time", s.time},
           {"speed", s.speed}};
 }
 
@@ -78,23 +78,18 @@ void RatesLab::validate(const AppState& state) const {
   if (!(s.stepSeconds >= kMinStep && s.stepSeconds <= kMaxStep)) {
     throw StateError("rates.step must be within [0.001, 0.1] s");
   }
-  if (!(s.durationSeconds > 0.0 && s.durationSeconds <= kMaxDuration)) {
+  if (!(s.duration > 0.0 && s.duration <= kMaxDuration)) {
     throw StateError("rates.duration must be within (0, 120] s");
   }
-  if (s.durationSeconds / s.stepSeconds > kMaxSteps) {
+  if (s.duration / s.stepSeconds > kMaxSteps) {
     throw StateError("rates.duration / rates.step must be at most 120000 steps");
   }
-  if (!(s.timeSeconds >= 0.0 && s.timeSeconds <= s.durationSeconds)) {
+  if (!(s.time >= 0.0 && s.time <= s.duration)) {
     throw StateError("rates.time must be within [0, rates.duration]");
   }
   if (!(s.speed >= kMinSpeed && s.speed <= kMaxSpeed)) {
     throw StateError("rates.speed must be within [0.1, 10]");
   }
-}
-
-std::shared_ptr<const RatesRun> RatesLab::runOf(const RatesState& state) const {
-  if (!run_ || !run_->matches(state)) run_ = std::make_shared<const RatesRun>(state);
-  return run_;
 }
 
 std::unique_ptr<LabView> RatesLab::view(const AppState& state) const {
@@ -117,11 +112,10 @@ scene::Camera RatesLab::presetCamera(CameraView view, const AppState& state, flo
 }
 
 const std::vector<Parameter>& RatesLab::parameters() const {
-  static const std::vector<Parameter> list = {
-      {"time", "t", [](AppState& s) -> double& { return s.section<RatesState>().timeSeconds; }, 0.0,
-       kMaxDuration},
-  };
+  static const std::vector<Parameter> list = {timeParameter(kMaxDuration)};
   return list;
 }
+
+std::vector<LabKey> RatesLab::keys() { return timeKeys(kTimeKeyStep); }
 
 }  // namespace gimbal::labs::rates

@@ -7,7 +7,7 @@
 
 #include "labs/lab.hpp"
 #include "labs/rates/rates_run.hpp"
-#include "labs/sweep.hpp"
+#include "labs/timed_lab.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -30,7 +30,7 @@ class RatesView : public LabView {
   Readouts hidden_;
 };
 
-class RatesLab : public Lab {
+class RatesLab : public TimedLab<RatesState> {
  public:
   static constexpr const char* kName = "rates";
   const char* name() const override { return kName; }
@@ -49,32 +49,25 @@ class RatesLab : public Lab {
 
   const std::vector<Parameter>& parameters() const override;
   KeyRoles keyRoles() const override { return {}; }
-  std::vector<LabKey> keys() override { return {}; }
-  // Play runs the time at `speed` simulated seconds per second, to the end of the run.
-  void setPlaying(AppState& state, bool playing) override {
-    player_.setPlaying(state.section<RatesState>().timeSeconds,
-                       state.section<RatesState>().durationSeconds, playing);
-  }
-  bool playing() const override { return player_.playing(); }
+  std::vector<LabKey> keys() override;
   const char* playNoun() const override { return "motion"; }
   const char* playDescription() const override {
     return "the motion: the time runs at the chosen speed to the end of the run";
   }
-  void step(AppState& state, double dt, const StepInput&) override {
-    player_.step(state.section<RatesState>().timeSeconds,
-                 state.section<RatesState>().durationSeconds,
-                 dt * state.section<RatesState>().speed);
-  }
-  void stop() override { player_.stop(); }
 
   std::vector<LessonStep> lessonSteps() override;
 
   // The run of `state`, from the cache when the settings are unchanged.
-  std::shared_ptr<const RatesRun> runOf(const RatesState& state) const;
+  std::shared_ptr<const RatesRun> runOf(const RatesState& state) const { return run_.of(state); }
+
+ protected:
+  // Play runs the time at the section's `speed` simulated seconds per second.
+  double playSpeed(const AppState& state) const override {
+    return state.section<RatesState>().speed;
+  }
 
  private:
-  TimePlayer player_;
-  mutable std::shared_ptr<const RatesRun> run_;  // the last run built
+  LastRun<RatesRun> run_;
 };
 
 }  // namespace gimbal::labs::rates

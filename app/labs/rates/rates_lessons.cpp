@@ -18,7 +18,7 @@ using namespace gimbal::ui;
 // The preset's rates section at time t, shown with the lab's own camera.
 void nearLockAt(AppState& s, double t) {
   setUpFromPreset(s, "rates-near-lock");
-  s.section<RatesState>().timeSeconds = t;
+  s.section<RatesState>().time = t;
 }
 
 // The run's closest approach to lock: its distance and time.

@@ -61,7 +61,7 @@ void errorText(const char* what, double deg, const ImVec4& color) {
 
 void drawReadout(const RatesState& state, const RateSample& sample, const RatesRun& run,
                  const PanelStyle&, Readouts hidden) {
-  ImGui::Text("t = %.2f s of %.0f s,  h = %.0f ms", sample.t, state.durationSeconds,
+  ImGui::Text("t = %.2f s of %.0f s,  h = %.0f ms", sample.t, state.duration,
               1000.0 * state.stepSeconds);
   const Eigen::Vector3d euler = rad2deg(1.0) * sample.referenceEuler.angles;
   ImGui::TextColored(kDim, "reference %s: α = %.1f°  β = %.3f°  γ = %.1f°",
@@ -153,8 +153,8 @@ void drawControls(RatesState& state, Widgets& widgets) {
   widgets.number("step h", "step", stepMs, 1.0, 100.0, "%.0f ms",
                  ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
   state.stepSeconds = stepMs / 1000.0;
-  widgets.number("duration", "duration", state.durationSeconds, 1.0, 120.0, "%.0f s");
-  widgets.number("time", "time", state.timeSeconds, 0.0, state.durationSeconds, "%.2f s");
+  widgets.number("duration", "duration", state.duration, 1.0, 120.0, "%.0f s");
+  widgets.number("time", "time", state.time, 0.0, state.duration, "%.2f s");
   widgets.number("speed", "speed", state.speed, 0.1, 10.0, "×%.1f",
                  ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
 }

@@ -28,7 +28,7 @@ RateComparison comparisonOf(const RatesState& s) {
 RatesRun::RatesRun(const RatesState& state)
     : state_(state),
       settings_(comparisonOf(state)),
-      steps_(std::max(1L, std::lround(state.durationSeconds / state.stepSeconds))),
+      steps_(std::max(1L, std::lround(state.duration / state.stepSeconds))),
       stride_(std::max(1L, (steps_ + kMaxPoints - 1) / kMaxPoints)) {
   RateStepper stepper(settings_);
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -84,7 +84,7 @@ RatesRun::RatesRun(const RatesState& state)
 bool RatesRun::matches(const RatesState& s) const {
   return s.omegaDegPerS == state_.omegaDegPerS && s.sequence.axes == state_.sequence.axes &&
          s.sequence.intrinsic == state_.sequence.intrinsic && s.startDeg == state_.startDeg &&
-         s.stepSeconds == state_.stepSeconds && s.durationSeconds == state_.durationSeconds;
+         s.stepSeconds == state_.stepSeconds && s.duration == state_.duration;
 }
 
 RateSample RatesRun::sampleAt(double t) const {

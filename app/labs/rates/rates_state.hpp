@@ -15,9 +15,9 @@ struct RatesState {
   EulerSequence sequence{{2, 1, 0}, true};  // Z-Y-X
   Eigen::Vector3d startDeg{30.0, 60.0, 0.0};
   double stepSeconds = 0.05;  // h, the same for all three integrations
-  double durationSeconds = 10.0;
-  double timeSeconds = 0.0;  // the time shown, within [0, duration]
-  double speed = 1.0;        // play: simulated seconds per second
+  double duration = 10.0;     // s
+  double time = 0.0;          // the time shown, within [0, duration]
+  double speed = 1.0;         // play: simulated seconds per second
 };
 
 }  // namespace gimbal
