@@ -51,12 +51,12 @@ target_link_libraries(gimbal_labs
   PUBLIC gimbal_core gimbal_state gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_files)
 
-# The browser's page (make web) or the desktop's window and executable.
+# The window app; then the browser's page (make web) or the desktop's executable.
+add_subdirectory(window)
 if(EMSCRIPTEN)
   add_subdirectory(web)
   return()
 endif()
-add_subdirectory(window)
 
 add_executable(gimbal-lab
   main.cpp

@@ -365,4 +365,11 @@ void Renderer::drawLines(const scene::Scene& scene, const Eigen::Matrix4f& viewP
   glDisable(GL_BLEND);
 }
 
+void Renderer::finish() { glFinish(); }
+
+std::string Renderer::glRenderer() {
+  const GLubyte* name = glGetString(GL_RENDERER);
+  return name ? reinterpret_cast<const char*>(name) : "";
+}
+
 }  // namespace gimbal::render

@@ -40,6 +40,11 @@ class Renderer {
   // The scene fills `viewport` of the target; the rest is cleared (panels go there).
   void draw(const scene::Scene& scene, Framebuffer& target, const scene::Viewport& viewport);
 
+  // Waits until the GL has done all it was asked (a frame timed includes its rendering).
+  static void finish();
+  // The GL's renderer string: "llvmpipe (LLVM 15.0.6, 256 bits)".
+  static std::string glRenderer();
+
  private:
   struct GpuMesh {
     std::weak_ptr<const scene::Mesh> owner;  // expired → the address may be reused

@@ -1,24 +1,16 @@
 # The browser's page: the window app (app/window) on a WebGL2 canvas, with the browser's
-# session files and links (app/web). Everything the page needs lands in site/, which any
+# host and session files (app/web). Everything the page needs lands in site/, which any
 # static file server can host.
 set(SITE_DIR ${PROJECT_BINARY_DIR}/site)
 set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)  # render::OverlayOptions' font
-set(WINDOW_DIR ${PROJECT_SOURCE_DIR}/app/window)
 add_executable(gimbal-lab
   web_main.cpp
   browser.cpp
-  session_files_web.cpp
-  ${WINDOW_DIR}/app.cpp
-  ${WINDOW_DIR}/camera_control.cpp
-  ${WINDOW_DIR}/commands.cpp
-  ${WINDOW_DIR}/help.cpp
-  ${WINDOW_DIR}/input.cpp
-  ${WINDOW_DIR}/key_bindings.cpp
-  ${WINDOW_DIR}/layout.cpp
-  ${WINDOW_DIR}/window_app.cpp)
+  browser_host.cpp
+  session_files_web.cpp)
 target_include_directories(gimbal-lab PRIVATE ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_scene
-                                         gimbal_ui gimbal_files gimbal_text
+target_link_libraries(gimbal-lab PRIVATE gimbal_window gimbal_core gimbal_labs gimbal_render
+                                         gimbal_scene gimbal_ui gimbal_files gimbal_text
                                          nlohmann_json::nlohmann_json)
 # The font is packed at the path the overlay opens; the heap grows with the canvas.
 target_link_options(gimbal-lab PRIVATE

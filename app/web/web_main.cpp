@@ -11,6 +11,7 @@
 #include "state/presets.hpp"
 #include "text/printable.hpp"
 #include "web/browser.hpp"
+#include "web/browser_host.hpp"
 #include "window/app.hpp"
 
 namespace {
@@ -49,6 +50,7 @@ int main() {
   }
   // A finger needs about 9 mm: sliders and buttons half as large again as for a mouse.
   if (web::coarsePointer()) options.fontScale = kTouchFontScale;
-  app = new window::WindowApp(options);
+  static web::BrowserHost host;
+  app = new window::WindowApp(options, host);
   return app->run();
 }

@@ -1,5 +1,7 @@
-# The interactive window: GLFW input, keys, commands, camera control, session files and the
-# layout file. Rendering is gimbal_render's, the labs gimbal_labs'.
+# The window app, the desktop's and the browser's alike: set-up and frames, the loops, commands
+# and keys, the mouse, camera control, the help, the layout file and the CI modes. What
+# differs between the two is their Host's (host.hpp): the desktop's is below, the browser's
+# in app/web/.
 add_library(gimbal_window STATIC
   app.cpp
   camera_control.cpp
@@ -9,9 +11,16 @@ add_library(gimbal_window STATIC
   input.cpp
   key_bindings.cpp
   layout.cpp
-  session_files.cpp
-  window_app.cpp)
+  loops.cpp)
 target_include_directories(gimbal_window PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(gimbal_window
   PUBLIC gimbal_core gimbal_labs gimbal_render gimbal_scene gimbal_ui
-  PRIVATE gimbal_files gimbal_glad glfw nlohmann_json::nlohmann_json)
+  PRIVATE gimbal_files nlohmann_json::nlohmann_json)
+if(EMSCRIPTEN)
+  return()
+endif()
+
+# The desktop: its host (a GLFW window on the monitors), its session files (a folder) and
+# runWindow.
+target_sources(gimbal_window PRIVATE desktop_host.cpp session_files.cpp window_app.cpp)
+target_link_libraries(gimbal_window PRIVATE gimbal_glad glfw)

@@ -4,11 +4,6 @@
 // render/gl.hpp provides the GL declarations; GLFW must not include another GL header.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#ifdef __EMSCRIPTEN__
-#include <emscripten.h>
-
-#include "web/browser.hpp"
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -35,30 +30,6 @@ WindowApp* appOf(GLFWwindow* window) {
   return static_cast<WindowApp*>(glfwGetWindowUserPointer(window));
 }
 
-#ifndef __EMSCRIPTEN__
-// A remembered size from a larger monitor is cut to the primary monitor's work area, and a
-// remembered position off every monitor is dropped (the window manager places the window).
-// (In the browser the page decides the size.)
-void fitToMonitors(Layout& layout) {
-  if (!glfwInit()) return;  // createWindow then says why
-  GLFWmonitor* primary = glfwGetPrimaryMonitor();
-  if (!primary) return;
-  int x = 0, y = 0, width = 0, height = 0;
-  glfwGetMonitorWorkarea(primary, &x, &y, &width, &height);
-  if (width >= kMinLayoutSize) layout.width = std::min(layout.width, width);
-  if (height >= kMinLayoutSize) layout.height = std::min(layout.height, height);
-  if (!layout.x || !layout.y) return;
-  int count = 0;
-  GLFWmonitor** monitors = glfwGetMonitors(&count);
-  for (int i = 0; i < count; ++i) {
-    glfwGetMonitorWorkarea(monitors[i], &x, &y, &width, &height);
-    if (*layout.x >= x && *layout.x < x + width && *layout.y >= y && *layout.y < y + height) return;
-  }
-  layout.x.reset();
-  layout.y.reset();
-}
-#endif
-
 bool followsState(const labs::Lab& lab, labs::CameraView view) {
   for (const labs::CameraPreset& preset : lab.cameraPresets()) {
     if (preset.view == view) return preset.followsState;
@@ -68,8 +39,9 @@ bool followsState(const labs::Lab& lab, labs::CameraView view) {
 
 }  // namespace
 
-WindowApp::WindowApp(const WindowOptions& options)
+WindowApp::WindowApp(const WindowOptions& options, Host& host)
     : options_(options),
+      host_(host),
       state_(options.state),
       initial_(options.state),
       lastValid_(options.state),
@@ -87,9 +59,7 @@ bool WindowApp::setUp(std::string& error) {
     std::string warning;
     layout_ = loadLayout(layoutPath_, warning);
     if (!warning.empty()) std::cerr << "gimbal-lab: " << printable(warning) << '\n';
-#ifndef __EMSCRIPTEN__
-    fitToMonitors(layout_);
-#endif
+    host_.fitLayout(layout_);
   }
   const int width = options_.width.value_or(layout_.width);
   const int height = options_.height.value_or(layout_.height);
@@ -98,34 +68,10 @@ bool WindowApp::setUp(std::string& error) {
   highContrast_ = layout_.highContrast;
   showLessons_ = layout_.lessonsOpen;
   sidebarRight_ = layout_.sidebarRight;
-#ifdef __EMSCRIPTEN__
-  widgetRectsPath_ = "gimbalLab.widgets";  // the page's, for its tests (writeWidgetRects)
-#else
-  if (const char* rects = std::getenv("GIMBAL_LAB_WIDGET_RECTS")) widgetRectsPath_ = rects;
-#endif
 
   window_ = platform::createWindow(width, height, kTitle, error);
   if (!window_) return false;
   GLFWwindow* handle = window_->handle();
-#ifndef __EMSCRIPTEN__  // placing and pacing a desktop window; a page sizes and paces its canvas
-  if (layout_.x && layout_.y && !options_.width && !options_.height) {
-    glfwSetWindowPos(handle, *layout_.x, *layout_.y);
-  }
-  // HiDPI where window coordinates are pixels (X11): the default size is meant at 96 dpi,
-  // so grow it by the content scale. (Where the framebuffer is already scaled, as on
-  // Wayland or macOS, the window manager does this itself.)
-  const float contentScale = window_->contentScale();
-  int fbW = 0, fbH = 0;
-  glfwGetFramebufferSize(handle, &fbW, &fbH);
-  const bool firstRunDefaultSize = !options_.width && !options_.height && !layoutPath_.empty() &&
-                                   !std::filesystem::exists(layoutPath_);
-  if (contentScale > 1.0f && fbW == width && fbH == height && firstRunDefaultSize) {
-    glfwSetWindowSize(handle, static_cast<int>(width * contentScale),
-                      static_cast<int>(height * contentScale));
-  }
-  // Measuring frame times needs frames as fast as they come; elsewhere sync to the display.
-  glfwSwapInterval(options_.benchFrames > 0 || options_.frames > 0 ? 0 : 1);
-#endif
 
   // Our callbacks go in before ImGui's backend, which then calls them from its own.
   glfwSetWindowUserPointer(handle, this);
@@ -141,10 +87,9 @@ bool WindowApp::setUp(std::string& error) {
   glfwSetCharCallback(handle, [](GLFWwindow* w, unsigned) { appOf(w)->wake(); });
   glfwSetWindowRefreshCallback(handle, [](GLFWwindow* w) { appOf(w)->wake(); });
   glfwSetFramebufferSizeCallback(handle, [](GLFWwindow* w, int, int) { appOf(w)->wake(); });
-#ifndef __EMSCRIPTEN__  // GLFW 3.3's; in the browser a new pixel ratio resizes the canvas
-  // A new content scale needs a frame: drawFrame then rebuilds the fonts for it.
-  glfwSetWindowContentScaleCallback(handle, [](GLFWwindow* w, float, float) { appOf(w)->wake(); });
-#endif
+  const bool sizeAsked = options_.width || options_.height;
+  const bool firstRun = !layoutPath_.empty() && !std::filesystem::exists(layoutPath_);
+  host_.placeWindow(*window_, layout_, sizeAsked, firstRun, headlessMode());
 
   renderer_ = render::Renderer::create(error);
   if (!renderer_) return false;
@@ -216,10 +161,8 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   labs::PanelOptions panelOptions;
   panelOptions.playing = lab().playing();
   panelOptions.highContrast = highContrast_;
-  panelOptions.widgetRects = widgetRectsPath_.empty() ? nullptr : &widgetRects_;
-#ifdef __EMSCRIPTEN__
-  panelOptions.copyLink = true;
-#endif
+  panelOptions.widgetRects = host_.publishesWidgetRects() ? &widgetRects_ : nullptr;
+  panelOptions.copyLink = host_.hasCopyLinkButton();
   panelOptions.lessonsOpen = &showLessons_;
   panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, *view, style, open); };
   const labs::PanelResult result =
@@ -256,10 +199,8 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   target.blitToScreen(width, height);
   overlay_->drawForeground();
   window_->swapBuffers();
-  if (!widgetRectsPath_.empty()) writeWidgetRects();
-#ifdef __EMSCRIPTEN__
-  web::frameDrawn();
-#endif
+  if (host_.publishesWidgetRects()) writeWidgetRects();
+  host_.frameDrawn();
   // Frames follow until the motion has stopped and a still frame has been drawn.
   if (quality == SceneQuality::Moving) wake();
 }
@@ -355,101 +296,17 @@ void WindowApp::writeWidgetRects() {
   for (const auto& [name, r] : widgetRects_) {
     out << name << ' ' << r.x << ' ' << r.y << ' ' << r.z << ' ' << r.w << '\n';
   }
-  if (out.str() == writtenRects_) return;
-#ifdef __EMSCRIPTEN__
-  web::publishWidgetRects(out.str());
-  writtenRects_ = out.str();
-#else
-  try {
-    writeFileAtomically(widgetRectsPath_, out.str());
-    writtenRects_ = out.str();
-  } catch (const FileError& e) {
-    std::cerr << "gimbal-lab: " << printable(e.what()) << '\n';
-  }
-#endif
+  if (out.str() != writtenRects_ && host_.publishWidgetRects(out.str())) writtenRects_ = out.str();
 }
-
-// ---- the loop -------------------------------------------------------------------------
-
-void WindowApp::tick() {
-  const double now = glfwGetTime();
-  if (animating()) {
-    if (now < nextAnimationFrame_ && pendingFrames_ == 0) return;
-    stepAnimation(std::min(now - lastTick_, 0.1));
-    nextAnimationFrame_ = now + kAnimationFrameSeconds;
-  }
-  lastTick_ = now;
-  // F12 saves the still framebuffer, so its frame is drawn still even while things move.
-  drawFrame(screenshotRequested_ ? std::optional(SceneQuality::Still) : std::nullopt);
-  if (screenshotRequested_) {
-    screenshotRequested_ = false;
-    status(files_.saveScreenshot(framebuffer_->read()));
-  }
-  if (pendingFrames_ > 0) --pendingFrames_;
-}
-
-void WindowApp::runInteractive() {
-  lastTick_ = nextAnimationFrame_ = glfwGetTime();
-  while (!window_->shouldClose()) {
-    if (animating()) {
-      // Animation frames at 60 Hz, woken early by input; no busy loop in between.
-      glfwWaitEventsTimeout(std::max(0.0, nextAnimationFrame_ - glfwGetTime()));
-    } else if (pendingFrames_ > 0) {
-      window_->pollEvents();
-    } else if (glfwGetTime() < toastUntil_) {
-      glfwWaitEventsTimeout(toastUntil_ - glfwGetTime());  // then once more, without it
-      wake();
-    } else {
-      glfwWaitEvents();  // idle: sleep until something happens
-      wake();
-    }
-    tick();
-  }
-}
-
-#ifdef __EMSCRIPTEN__
-void WindowApp::browserFrame() {
-  // Events came in as callbacks since the last refresh; a notice that ran out needs a frame
-  // to go.
-  if (toastUntil_ > 0.0 && glfwGetTime() >= toastUntil_) {
-    toastUntil_ = 0.0;
-    wake();
-  }
-  if (animating() || pendingFrames_ > 0) tick();
-}
-#endif
 
 int WindowApp::run() {
   std::string error;
   if (!setUp(error)) {
     std::cerr << "gimbal-lab: cannot open the window: " << printable(error) << '\n';
-#ifdef __EMSCRIPTEN__
-    web::pageMessage("Gimbal Lab could not start: " + printable(error));
-#endif
+    host_.startFailed("Gimbal Lab could not start: " + printable(error));
     return 1;
   }
-#ifdef __EMSCRIPTEN__
-  // The browser runs the loop: this never returns, and the app lives on with the page.
-  lastTick_ = nextAnimationFrame_ = glfwGetTime();
-  emscripten_set_main_loop_arg([](void* app) { static_cast<WindowApp*>(app)->browserFrame(); },
-                               this, 0, true);
-  return 0;
-#else
-  int exitCode = 0;
-  if (options_.frames > 0) {
-    exitCode = runFramesMode();
-  } else if (options_.benchFrames > 0) {
-    exitCode = runBenchMode();
-  } else {
-    std::cout << "gimbal-lab window: F1 for help; "
-              << (files_.statePath().empty()
-                      ? std::string(kNoStateFile)
-                      : "state file " + files_.statePath() +
-                            (options_.newStateFile ? " (new: Ctrl+S creates it)" : ""))
-              << std::endl;
-    runInteractive();
-    saveLayoutOnExit();
-  }
+  const int exitCode = host_.run(*this);  // the browser's never returns: the app lives on
   // GL objects go while the context is still current; the window last.
   overlay_.reset();
   framebuffer_.reset();
@@ -457,7 +314,6 @@ int WindowApp::run() {
   renderer_.reset();
   window_.reset();
   return exitCode;
-#endif
 }
 
 }  // namespace gimbal::window

@@ -1,6 +1,8 @@
-// The window application behind runWindow(): one class whose parts live in their own
-// files: set-up and the frame loop (app.cpp), commands and keys (commands.cpp), the mouse
-// (input.cpp) and the CI modes (frame_modes.cpp). GL calls stay in render/ and platform/.
+// The window application, on the desktop (runWindow) and in the browser (web_main.cpp): one
+// class whose parts live in their own files: set-up and the frame (app.cpp), the loops its
+// host runs (loops.cpp), commands and keys (commands.cpp), the mouse (input.cpp) and the CI
+// modes (frame_modes.cpp). What differs between the desktop and the browser is its Host's
+// (host.hpp). GL calls stay in render/ and platform/.
 #pragma once
 
 #include <memory>
@@ -17,6 +19,7 @@
 #include "render/renderer.hpp"
 #include "ui/command.hpp"
 #include "ui/widgets.hpp"
+#include "window/host.hpp"
 #include "window/layout.hpp"
 #include "window/session_files.hpp"
 #include "window/window_app.hpp"
@@ -25,8 +28,16 @@ namespace gimbal::window {
 
 class WindowApp {
  public:
-  explicit WindowApp(const WindowOptions& options);
+  // `host` outlives the app.
+  WindowApp(const WindowOptions& options, Host& host);
+  // Sets up the window and GL, then runs the host's loop; the exit status.
   int run();
+
+  // The loops a host runs (loops.cpp): the desktop's, until the window closes, or a CI mode
+  // (frame_modes.cpp); and the browser's, at each display refresh once startClock() has run.
+  int runDesktop();
+  void startClock();
+  void browserFrame();
 
   // GLFW callbacks (input.cpp, commands.cpp).
   void onKey(int key, int action, int mods);
@@ -77,11 +88,6 @@ class WindowApp {
   // One turn of the frame loop, once the events have come in: steps a running lab, draws,
   // saves a requested screenshot.
   void tick();
-  void runInteractive();
-#ifdef __EMSCRIPTEN__
-  // The browser calls this at each display refresh; it draws only when tick() would.
-  void browserFrame();
-#endif
 
   // commands.cpp
   void perform(ui::Command command, bool shift = false);
@@ -109,6 +115,7 @@ class WindowApp {
   int runBenchMode();
 
   WindowOptions options_;
+  Host& host_;
   AppState state_;
   const AppState initial_;
   AppState lastValid_;  // the state as it was when keepValid() last passed it
@@ -154,10 +161,9 @@ class WindowApp {
   float overlayContentScale_ = 0.0f;  // the content scale the overlay's fonts were made for
   bool screenshotRequested_ = false;
 
-  // GIMBAL_LAB_WIDGET_RECTS, or in the browser the page: for tests that click controls.
-  std::string widgetRectsPath_;
+  // The panels' widget rectangles, for tests that click controls (Host::publishWidgetRects).
   ui::WidgetRects widgetRects_;
-  std::string writtenRects_;  // the file's text, to write only on change
+  std::string writtenRects_;  // what was last published, to publish only on change
 };
 
 }  // namespace gimbal::window

@@ -12,10 +12,6 @@
 #include "text/printable.hpp"
 #include "window/app.hpp"
 #include "window/key_bindings.hpp"
-#ifdef __EMSCRIPTEN__
-#include "labs/state_link.hpp"
-#include "web/browser.hpp"
-#endif
 
 namespace gimbal::window {
 
@@ -304,13 +300,7 @@ void WindowApp::adopt(const AppState& loaded, const std::string& message) {
 
 void WindowApp::copyLink() {
   keepValid();
-#ifdef __EMSCRIPTEN__
-  web::shareLink(labs::stateFragment(state_));
-  status("copied a link to this scene");
-#else
-  glfwSetClipboardString(window_->handle(), labs::stateToJson(state_).c_str());
-  status("copied the state (its JSON) to the clipboard");
-#endif
+  status(host_.shareState(state_, *window_));
 }
 
 // Messages go to stdout and, for a few seconds, into the scene (so they are seen in
@@ -321,9 +311,7 @@ void WindowApp::status(const std::string& message) {
   toast_ = line;
   toastUntil_ = glfwGetTime() + kToastSeconds;
   wake();
-#ifdef __EMSCRIPTEN__
-  web::publishStatus(line);
-#endif
+  host_.publishStatus(line);
 }
 
 }  // namespace gimbal::window

@@ -1,6 +1,4 @@
 // The modes for CI and benchmarks: render N frames and save a screenshot, or time frames.
-#include <glad/gl.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,7 +35,7 @@ int WindowApp::runFramesMode() {
 // line gives its median's ratio to the floor's.
 int WindowApp::runBenchMode() {
   drawFrame();  // the first frame compiles shaders and uploads meshes: not a steady frame
-  glFinish();
+  render::Renderer::finish();
   struct Run {
     const char* name;
     bool sweeping;
@@ -57,7 +55,7 @@ int WindowApp::runBenchMode() {
       window_->pollEvents();
       if (run.sweeping) lab().step(state_, kAnimationFrameSeconds, {});
       drawFrame(run.quality);
-      glFinish();  // count the GPU's (llvmpipe's) work in the frame that caused it
+      render::Renderer::finish();  // count the GPU's (llvmpipe's) work in the frame that caused it
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count());
@@ -73,8 +71,8 @@ int WindowApp::runBenchMode() {
                   "p95 %.2f ms, max %.2f ms",
                   options_.benchFrames, framebuffer_->width(), framebuffer_->height(),
                   labs::labName(state_.lab), run.name, state_.showPanels ? "on" : "off",
-                  reinterpret_cast<const char*>(glGetString(GL_RENDERER)), at(0.5),
-                  at(0.5) / floorMedian, at(0.95), ms.back());
+                  render::Renderer::glRenderer().c_str(), at(0.5), at(0.5) / floorMedian, at(0.95),
+                  ms.back());
     std::cout << line << std::endl;
   }
   return 0;

@@ -169,11 +169,7 @@ std::string describe(Command command, const labs::Lab& lab) {
     case Command::Screenshot:
       return "save a screenshot PNG";
     case Command::CopyLink:
-#ifdef __EMSCRIPTEN__
-      return "copy a link to this scene";
-#else
-      return "copy the state (its JSON) to the clipboard";
-#endif
+      return "copy this scene: its state's JSON to the clipboard; in the browser, a link";
     case Command::Quit:
       return "quit";
   }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "window/app.hpp"
+#include "window/desktop_host.hpp"
 
 namespace gimbal::window {
 
@@ -18,7 +19,8 @@ bool envSet(const char* name) {
 bool displayAvailable() { return envSet("DISPLAY") || envSet("WAYLAND_DISPLAY"); }
 
 int runWindow(const WindowOptions& options) {
-  WindowApp app(options);
+  DesktopHost host;
+  WindowApp app(options, host);
   return app.run();
 }
 

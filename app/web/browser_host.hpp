@@ -1,0 +1,29 @@
+// The browser's host: the page sizes the canvas and runs the app at each display refresh;
+// Ctrl+L puts a link in the address bar and on the clipboard; the page's tests read the
+// frames, the widgets and the messages (browser.hpp).
+#pragma once
+
+#include <string>
+
+#include "window/host.hpp"
+
+namespace gimbal::web {
+
+class BrowserHost : public window::Host {
+ public:
+  void fitLayout(window::Layout&) override {}  // the page decides the size
+  void placeWindow(platform::WindowContext&, const window::Layout&, bool, bool, bool) override {}
+  std::string shareState(const AppState& state, platform::WindowContext& window) override;
+  bool hasCopyLinkButton() const override { return true; }
+
+  bool publishesWidgetRects() const override { return true; }
+  bool publishWidgetRects(const std::string& lines) override;
+  void frameDrawn() override;
+  void publishStatus(const std::string& message) override;
+  void startFailed(const std::string& message) override;
+
+  // Never returns: the browser calls the app's frames from then on.
+  int run(window::WindowApp& app) override;
+};
+
+}  // namespace gimbal::web

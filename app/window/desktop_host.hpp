@@ -1,0 +1,32 @@
+// The desktop's host: a GLFW window on the monitors it finds, its own event loop.
+#pragma once
+
+#include <string>
+
+#include "window/host.hpp"
+
+namespace gimbal::window {
+
+class DesktopHost : public Host {
+ public:
+  void fitLayout(Layout& layout) override;
+  void placeWindow(platform::WindowContext& window, const Layout& layout, bool sizeAsked,
+                   bool firstRun, bool unpaced) override;
+  std::string shareState(const AppState& state, platform::WindowContext& window) override;
+  bool hasCopyLinkButton() const override { return false; }
+
+  // The X tests name a file in GIMBAL_LAB_WIDGET_RECTS to find the controls by.
+  bool publishesWidgetRects() const override { return !widgetRectsPath_.empty(); }
+  bool publishWidgetRects(const std::string& lines) override;
+  void frameDrawn() override {}
+  void publishStatus(const std::string&) override {}  // stdout has it
+  void startFailed(const std::string&) override {}    // stderr has it
+
+  int run(WindowApp& app) override;
+
+ private:
+  std::string widgetRectsPath_ = widgetRectsPathFromEnvironment();
+  static std::string widgetRectsPathFromEnvironment();
+};
+
+}  // namespace gimbal::window
