@@ -51,6 +51,11 @@ target_link_libraries(gimbal_labs
   PUBLIC gimbal_core gimbal_state gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_files)
 
+# One frame, composed the same way for the window, the browser and snapshot.
+add_library(gimbal_frame STATIC frame/frame_composer.cpp)
+target_include_directories(gimbal_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gimbal_frame PUBLIC gimbal_labs gimbal_render gimbal_scene gimbal_ui)
+
 # The window app; then the browser's page (make web) or the desktop's executable.
 add_subdirectory(window)
 if(EMSCRIPTEN)
@@ -72,7 +77,7 @@ add_executable(gimbal-lab
   cli/simulate/simulate.cpp
   cli/snapshot.cpp
   cli/window_command.cpp)
-target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_labs gimbal_render gimbal_window
-                                         gimbal_rotation_input CLI11::CLI11)
+target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_frame gimbal_labs gimbal_render
+                                         gimbal_window gimbal_rotation_input CLI11::CLI11)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

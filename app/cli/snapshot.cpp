@@ -17,12 +17,12 @@
 #include "cli/errors.hpp"
 #include "cli/image_size.hpp"
 #include "cli/numbers.hpp"
+#include "frame/frame_composer.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
 #include "render/headless_renderer.hpp"
 #include "rotation_input/rotation_input.hpp"
-#include "scene/high_contrast.hpp"
 #include "state/presets.hpp"
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
@@ -165,24 +165,33 @@ class Snapshotter {
     std::string error;
     renderer_ = render::HeadlessRenderer::create(backend, error);
     if (!renderer_) throw RuntimeFailure(error);
-    renderer_->setBoxedLabels(highContrast);
   }
 
+  // The window's frame of `state` (frame/frame_composer.hpp), at the window's default font
+  // and side (the body font is 20 px: unit 1).
   render::Image render(const AppState& state, int width, int height) {
-    // The window's layout at its default font and side (the body font is 20 px: unit 1).
-    const labs::FrameLayout layout =
-        labs::frameLayout(width, height, 1.0f, state.showPanels, false);
-    const labs::Lab& lab = labs::registry().of(state.lab);
-    const std::unique_ptr<labs::LabView> view = lab.view(state);
-    scene::Scene scene = view->scene(lab.cameraFor(state, layout.scene.aspect()));
-    if (highContrast_) scene::applyHighContrast(scene);
-    const std::function<void()> panels = [&] {
+    frame::FrameSpec spec;
+    spec.width = width;
+    spec.height = height;
+    spec.uiUnit = 1.0f;
+    spec.highContrast = highContrast_;
+    spec.settle = true;
+    frame::FrameHooks hooks;
+    hooks.panels = [this](const labs::FrameLayout& layout, AppState& shown,
+                          const labs::LabView& view) {
+      if (!shown.showPanels) return false;
       if (highContrast_) ui::applyTheme(true, 1.0f);
-      labs::drawPanels(layout, state, *view, render::Overlay::bigFont());
+      labs::drawPanels(layout, shown, view, render::Overlay::bigFont());
+      return false;
     };
+    AppState shown = state;
     std::string error;
-    render::Image image = renderer_->render(scene, width, height, layout.scene,
-                                            state.showPanels ? &panels : nullptr, error);
+    render::Image image = renderer_->renderFrame(
+        width, height,
+        [&](render::Renderer& renderer, render::Overlay& overlay, render::Framebuffer& target) {
+          frame::composeFrame(shown, labs::registry(), spec, hooks, renderer, overlay, target);
+        },
+        error);
     if (image.width == 0) throw RuntimeFailure(error);
     return image;
   }

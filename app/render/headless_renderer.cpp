@@ -33,21 +33,25 @@ HeadlessRenderer::~HeadlessRenderer() {
 Image HeadlessRenderer::render(const scene::Scene& scene, int width, int height,
                                scene::Viewport viewport, const std::function<void()>* panels,
                                std::string& error) {
-  if (!context_->activate(error) || !framebuffer_->resize(width, height, error)) return {};
   if (viewport.width <= 0 || viewport.height <= 0) viewport = {0, 0, width, height};
-  renderer_->draw(scene, *framebuffer_, viewport);
-  // Settling frames first: ImGui lays out new windows a frame or two late (docs/platform.md,
-  // Determinism).
-  for (bool capture : {false, false, true}) {
-    overlay_->beginFrame(width, height);
-    if (panels) (*panels)();
-    overlay_->drawLabels(scene, viewport, boxedLabels_);
-    if (capture) {
-      overlay_->endFrame();
-    } else {
-      overlay_->discardFrame();
-    }
-  }
+  const std::function<void()> noPanels = [] {};
+  return renderFrame(
+      width, height,
+      [&](Renderer& renderer, Overlay& overlay, Framebuffer& target) {
+        overlay.settle(width, height, panels ? *panels : noPanels);
+        overlay.beginFrame(width, height);
+        if (panels) (*panels)();
+        renderer.draw(scene, target, viewport);
+        overlay.drawLabels(scene, viewport, boxedLabels_);
+        overlay.endFrame();
+      },
+      error);
+}
+
+Image HeadlessRenderer::renderFrame(int width, int height, const DrawFrame& draw,
+                                    std::string& error) {
+  if (!context_->activate(error) || !framebuffer_->resize(width, height, error)) return {};
+  draw(*renderer_, *overlay_, *framebuffer_);
   Image image = framebuffer_->read();
   // One check per frame: cheap, and it turns a silent GL mistake into a failed render.
   if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {

@@ -44,6 +44,11 @@ class HeadlessRenderer {
   Image render(const scene::Scene& scene, int width, int height, scene::Viewport viewport,
                const std::function<void()>* panels, std::string& error);
 
+  // A frame drawn by `draw` into a width×height framebuffer with this renderer and overlay
+  // (the frame composer's, frame/frame_composer.hpp), read back: render() in general form.
+  using DrawFrame = std::function<void(Renderer& renderer, Overlay& overlay, Framebuffer& target)>;
+  Image renderFrame(int width, int height, const DrawFrame& draw, std::string& error);
+
   // Labels on dark boxes, as the high-contrast theme draws them.
   void setBoxedLabels(bool boxed) { boxedLabels_ = boxed; }
 

@@ -155,6 +155,15 @@ void Overlay::discardFrame() {
   ImGui::EndFrame();
 }
 
+void Overlay::settle(int width, int height, const std::function<void()>& panels) {
+  constexpr int kSettlingFrames = 2;
+  for (int i = 0; i < kSettlingFrames; ++i) {
+    beginFrame(width, height);
+    panels();
+    discardFrame();
+  }
+}
+
 ImFont* Overlay::bigFont() {
   if (!ImGui::GetCurrentContext()) return nullptr;
   const Overlay* overlay = static_cast<const Overlay*>(ImGui::GetIO().UserData);

@@ -4,12 +4,13 @@
 //
 // A frame:  beginFrame(w, h) → panel code and drawLabels(...) → endFrame() draws it.
 // Headless, ImGui needs settling frames (docs/platform.md, Determinism: the first frame lacks the
-// resize grip; measured here, the grip's pixels change once more on the second): run beginFrame,
-// the panels and discardFrame twice before the frame you capture, as HeadlessRenderer does.
+// resize grip; measured here, the grip's pixels change once more on the second): settle() runs
+// the panel code in them before the frame you capture.
 #pragma once
 
 #include <imgui.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -51,6 +52,9 @@ class Overlay {
   void drawForeground();
   // Ends the frame without drawing (a settling frame).
   void discardFrame();
+  // The settling frames a fresh overlay needs before a frame that is captured: each begun,
+  // `panels` run, and discarded.
+  void settle(int width, int height, const std::function<void()>& panels);
 
   // The large font of the overlay whose frame is running; for panel code, e.g.
   // ImGui::PushFont(Overlay::bigFont()). Null outside an overlay frame.

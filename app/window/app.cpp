@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "files/atomic_file.hpp"
+#include "frame/frame_composer.hpp"
 #include "labs/panels.hpp"
 #include "labs/state_file.hpp"
-#include "scene/high_contrast.hpp"
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
 #include "window/help.hpp"
@@ -152,57 +152,60 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   }
 
   replayTaps();
-  // The panels run first, so the scene drawn below already shows what they changed. The
-  // lab's view is derived once, unless the panels or lessons change the state.
-  overlay_->beginFrame(width, height);
-  frame_ = labs::frameLayout(width, height, ui::uiUnit(), state_.showPanels, sidebarRight_);
-  const ui::PanelStyle style{render::Overlay::bigFont(), highContrast_};
-  std::unique_ptr<labs::LabView> view = lab().view(state_);
-  labs::PanelOptions panelOptions;
-  panelOptions.playing = lab().playing();
-  panelOptions.highContrast = highContrast_;
-  panelOptions.widgetRects = host_.publishesWidgetRects() ? &widgetRects_ : nullptr;
-  panelOptions.copyLink = host_.hasCopyLinkButton();
-  panelOptions.lessonsOpen = &showLessons_;
-  panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, *view, style, open); };
-  const labs::PanelResult result =
-      labs::drawSidebar(frame_, state_, labs_, *view, style.bigFont, panelOptions);
-  for (ui::Command command : result.commands) perform(command);
-  if (showHelp_) drawHelpOverlay(lab(), showHelp_);
-  if (!headlessMode()) drawNotices();
-  if (result.changed || !result.commands.empty()) {
-    wake();
-    keepValid();
-    view = lab().view(state_);
-  }
-
-  const SceneQuality quality =
-      forced.value_or(sceneMoving() ? SceneQuality::Moving : SceneQuality::Still);
-  // Single-sampled unless still; only a still frame is ever saved (F12) or compared.
-  render::Framebuffer& target =
-      quality == SceneQuality::Still ? *framebuffer_ : *movingFramebuffer_;
-  if (quality == SceneQuality::None) {
-    target.clear();
-  } else {
-    const float aspect = frame_.scene.aspect();
-    if (cameraView_ && followsState(lab(), *cameraView_)) {
-      state_.camera = lab().presetCamera(*cameraView_, state_, aspect);
-    }
-    scene::Scene scene = view->scene(lab().cameraFor(state_, aspect));
-    if (highContrast_) scene::applyHighContrast(scene);
-    renderer_->draw(scene, target, frame_.scene);
-    overlay_->drawLabels(scene, frame_.scene, highContrast_);
-  }
+  frame::FrameSpec spec;
+  spec.width = width;
+  spec.height = height;
+  spec.sidebarRight = sidebarRight_;
+  spec.highContrast = highContrast_;
   // The notices (on the foreground list) go on the screen only, after the blit: the app's
   // framebuffer, which F12 saves, keeps the pixels `snapshot` gives for this state.
-  overlay_->endFrame(true);
-  target.blitToScreen(width, height);
+  spec.holdForeground = true;
+  frame::FrameHooks hooks;
+  hooks.panels = [this](const labs::FrameLayout& layout, AppState&, const labs::LabView& view) {
+    frame_ = layout;
+    return drawPanels(view);
+  };
+  SceneQuality quality = SceneQuality::Still;
+  render::Framebuffer* target = framebuffer_.get();
+  hooks.target = [&]() -> frame::FrameHooks::Target {
+    quality = forced.value_or(sceneMoving() ? SceneQuality::Moving : SceneQuality::Still);
+    // Single-sampled unless still; only a still frame is ever saved (F12) or compared.
+    target = quality == SceneQuality::Still ? framebuffer_.get() : movingFramebuffer_.get();
+    if (quality != SceneQuality::None && cameraView_ && followsState(lab(), *cameraView_)) {
+      state_.camera = lab().presetCamera(*cameraView_, state_, frame_.scene.aspect());
+    }
+    return {target, quality != SceneQuality::None};
+  };
+  frame::composeFrame(state_, labs_, spec, hooks, *renderer_, *overlay_, *framebuffer_);
+  target->blitToScreen(width, height);
   overlay_->drawForeground();
   window_->swapBuffers();
   if (host_.publishesWidgetRects()) writeWidgetRects();
   host_.frameDrawn();
   // Frames follow until the motion has stopped and a still frame has been drawn.
   if (quality == SceneQuality::Moving) wake();
+}
+
+// The sidebar, with the window's own parts: the lessons, the copy-link button, the help and
+// the notices; the commands its buttons gave are performed. Whether the state changed.
+bool WindowApp::drawPanels(const labs::LabView& view) {
+  const ui::PanelStyle style{render::Overlay::bigFont(), highContrast_};
+  labs::PanelOptions panelOptions;
+  panelOptions.playing = lab().playing();
+  panelOptions.highContrast = highContrast_;
+  panelOptions.widgetRects = host_.publishesWidgetRects() ? &widgetRects_ : nullptr;
+  panelOptions.copyLink = host_.hasCopyLinkButton();
+  panelOptions.lessonsOpen = &showLessons_;
+  panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, view, style, open); };
+  const labs::PanelResult result =
+      labs::drawSidebar(frame_, state_, labs_, view, style.bigFont, panelOptions);
+  for (ui::Command command : result.commands) perform(command);
+  if (showHelp_) drawHelpOverlay(lab(), showHelp_);
+  if (!headlessMode()) drawNotices();
+  if (!result.changed && result.commands.empty()) return false;
+  wake();
+  keepValid();
+  return true;
 }
 
 bool WindowApp::sceneMoving() {

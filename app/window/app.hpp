@@ -81,6 +81,7 @@ class WindowApp {
   enum class SceneQuality { Still, Moving, None };
   // `forced`: that quality; otherwise Still or Moving as the input and the lab say.
   void drawFrame(std::optional<SceneQuality> forced = std::nullopt);
+  bool drawPanels(const labs::LabView& view);
   bool sceneMoving();
   void stepAnimation(double dt);
   void saveLayoutOnExit();
