@@ -9,7 +9,8 @@ add_library(gimbal_core STATIC
   interpolation.cpp
   platform.cpp
   mount.cpp
-  matrix.cpp)
+  matrix.cpp
+  gimbal_model.cpp)
 # Included with their prefix, "core/euler.hpp", from the project root.
 target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gimbal_core PUBLIC Eigen3::Eigen)

@@ -1,6 +1,7 @@
-// The models of both scenes, each built once on first use and shared by every Scene:
-// the two-seater biplane with its gunner's ring mount, the enemy target and the gimbal
-// rings. Aircraft frame: x forward (nose), y left, z up.
+// The models the gunner's and the gimbal's scenes share, each built once on first use and
+// shared by every Scene: the two-seater biplane (biplane_parts.hpp) with its gunner's ring
+// mount and gun, the enemy target, and the gimbal's rings with the two-seater inside them.
+// Aircraft frame: x forward (nose), y left, z up.
 #pragma once
 
 #include <array>

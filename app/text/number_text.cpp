@@ -1,5 +1,6 @@
 #include "text/number_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -19,6 +20,13 @@ std::string formatMeasure(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2e", value);
   return buffer;
+}
+
+int decimalsApart(double distance, int least) {
+  // One decimal more than the first that the distance reaches: 0.01 away needs three.
+  if (!(distance > 0.0) || !std::isfinite(distance)) return least;
+  const int needed = 1 - static_cast<int>(std::floor(std::log10(distance)));
+  return std::clamp(needed, least, 10);
 }
 
 }  // namespace gimbal

@@ -6,6 +6,8 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "text/number_text.hpp"
+
 namespace gimbal::ui {
 
 float uiUnit() { return ImGui::GetFontSize() / 20.0f; }
@@ -101,13 +103,6 @@ ImVec4 mix(const ImVec4& a, const ImVec4& b, float t) {
 
 double printable(double x, int decimals) {
   return std::abs(x) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : x;
-}
-
-int decimalsApart(double distance, int least) {
-  // One decimal more than the first that the distance reaches: 0.01 away needs three.
-  if (!(distance > 0.0) || !std::isfinite(distance)) return least;
-  const int needed = 1 - static_cast<int>(std::floor(std::log10(distance)));
-  return std::clamp(needed, least, 10);
 }
 
 void Widgets::remember(const char* name, float frameWidth) {

@@ -69,9 +69,6 @@ ImVec4 mix(const ImVec4& a, const ImVec4& b, float t);
 
 // Rounds away the sign of a value that prints as zero at `decimals` ("-0.0000").
 double printable(double x, int decimals = 4);
-// The decimals that keep a value `distance` away from a special one (90°, a lock, zero)
-// from printing as that value: at least `least`, at most 10.
-int decimalsApart(double distance, int least);
 
 // Screen rectangles of named controls, for tests that send real mouse events to them.
 using WidgetRects = std::map<std::string, ImVec4>;  // name → (x, y, width, height)

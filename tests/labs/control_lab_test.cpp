@@ -12,9 +12,9 @@
 #include "core/attitude.hpp"
 #include "labs/control/control_scene.hpp"
 #include "labs/control/control_state.hpp"
-#include "labs/control/spacecraft.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "scene/spacecraft.hpp"
 
 namespace gimbal::labs::control {
 namespace {
@@ -331,7 +331,7 @@ TEST(ControlPlay, RunsTheTimeAtWallClockSpeedAndStopsAtTheEnd) {
 // --- the scene --------------------------------------------------------------------------
 
 TEST(ControlScene, TheGhostAppearsOnlyWhenTheDesiredAttitudeDiffers) {
-  const SpacecraftModels& models = spacecraftModels();
+  const scene::SpacecraftModels& models = scene::spacecraftModels();
   AppState s = controlState();
   const scene::Scene start = sceneOf(s);
   EXPECT_EQ(instancesOf(start, models.body), 1u);
@@ -368,10 +368,11 @@ TEST(ControlScene, TheNosePathGrowsWithTimeAndEndsAtTheNose) {
   ASSERT_GE(nose->vertices.size(), 2u);
   const ControlModel model = modelOf(*lab().view(s));
   const SimulationSample& now = model.now();
-  const Eigen::Vector3f tip = now.state.q.toActive().cast<float>() * kNoseTip;
+  const Eigen::Vector3f tip = now.state.q.toActive().cast<float>() * scene::kNoseTip;
   EXPECT_TRUE(nose->vertices.back().position.isApprox(tip, 1e-5f));
   EXPECT_TRUE(nose->vertices.front().position.isApprox(
-      attitudeOf(s.section<ControlState>().start).toActive().cast<float>() * kNoseTip, 1e-5f));
+      attitudeOf(s.section<ControlState>().start).toActive().cast<float>() * scene::kNoseTip,
+      1e-5f));
 }
 
 TEST(ControlScene, MidUnwindingTheBodySpinsBackAboutZAndTheEigenaxisIsZ) {

@@ -26,7 +26,7 @@ TEST(GimbalModel, TheProductOfTheElementalTurnsIsTheEpsilonOfTheMatrixForAll24Se
   std::mt19937 rng(7);
   for (const std::string& name : EulerSequence::allNames()) {
     for (int i = 0; i < 200; ++i) {
-      const GimbalModel m = GimbalModel::of(randomState(name, rng));
+      const GimbalModel m = modelOf(randomState(name, rng));
       // The panel's ε (active R): the robust extraction of R.
       const Eigen::Vector4d panel = m.extraction.params.toVector();
       EXPECT_LT((m.product.toVector() - panel).norm(), 1e-12) << name;
@@ -52,7 +52,7 @@ TEST(GimbalModel, TheSecondSolutionGivesTheSameMatrixAndIsMissingAtLock) {
   std::mt19937 rng(11);
   for (const std::string& name : EulerSequence::allNames()) {
     for (int i = 0; i < 100; ++i) {
-      const GimbalModel m = GimbalModel::of(randomState(name, rng));
+      const GimbalModel m = modelOf(randomState(name, rng));
       ASSERT_TRUE(m.solution.second.has_value()) << name;
       EXPECT_TRUE(eulerToMatrix(m.sequence, *m.solution.second).isApprox(m.R, 1e-12)) << name;
     }
@@ -61,7 +61,7 @@ TEST(GimbalModel, TheSecondSolutionGivesTheSameMatrixAndIsMissingAtLock) {
   lock.alphaDeg = 40;
   lock.betaDeg = 90;
   lock.gammaDeg = 15;
-  EXPECT_FALSE(GimbalModel::of(lock).solution.second.has_value());
+  EXPECT_FALSE(modelOf(lock).solution.second.has_value());
 }
 
 TEST(GimbalModel, TheDistanceToLockIsExactForTheAngleAsTyped) {
@@ -97,10 +97,10 @@ TEST(GimbalModel, SwitchingIntrinsicAndExtrinsicKeepsTheRotation) {
   std::mt19937 rng(11);
   for (const std::string& name : EulerSequence::allNames()) {
     GimbalState s = randomState(name, rng);
-    const Eigen::Matrix3d before = GimbalModel::of(s).R;
+    const Eigen::Matrix3d before = modelOf(s).R;
     switchKind(s.sequence, s.alphaDeg, s.gammaDeg);
     EXPECT_NE(s.sequence.intrinsic, EulerSequence::parse(name)->intrinsic);
-    EXPECT_LT((GimbalModel::of(s).R - before).cwiseAbs().maxCoeff(), 1e-12) << name;
+    EXPECT_LT((modelOf(s).R - before).cwiseAbs().maxCoeff(), 1e-12) << name;
     switchKind(s.sequence, s.alphaDeg, s.gammaDeg);
     EXPECT_EQ(s.sequence.name(), name);
   }
@@ -116,7 +116,7 @@ TEST(GimbalModel, AtLockTheFixedEntriesAreTheFirstColumnAndTheLastRow) {
   s.gammaDeg = 15.0;
   Eigen::Matrix<bool, 3, 3> expected;
   expected << true, false, false, true, false, false, true, true, true;  // docs/math.md §1
-  EXPECT_EQ(GimbalModel::of(s).fixedByLock, expected);
+  EXPECT_EQ(modelOf(s).fixedByLock, expected);
 }
 
 }  // namespace

@@ -217,7 +217,7 @@ TEST_F(LessonSteps, TheWorkedExampleUsesTheNearestRotationAsConvertDoes) {
 TEST_F(LessonSteps, HalfATurnIsStagedAboutBodyXWithoutALockAndTheTraceFormulaDividesByZero) {
   go("Half a turn");
   EXPECT_EQ(hidden(), gimbal_lab::kEulerParams);
-  const gimbal_lab::GimbalModel m = gimbal_lab::GimbalModel::of(s.section<GimbalState>());
+  const GimbalModel m = gimbal_lab::modelOf(s.section<GimbalState>());
   EXPECT_FALSE(m.locked());  // no gimbal-lock banner over the quaternion lesson
   const EulerParams::AxisAngle turn = fromActive(m.R).toAxisAngle();
   EXPECT_NEAR(rad2deg(turn.angle), 180.0, 1e-9);

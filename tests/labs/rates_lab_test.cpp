@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "labs/gimbal/gimbal_scene.hpp"
 #include "labs/rates/rates_scene.hpp"
 #include "labs/rates/rates_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "scene/euler_gimbal.hpp"
 #include "state/presets.hpp"
 
 namespace gimbal::labs::rates {
@@ -114,7 +114,7 @@ TEST(RatesLab, TheNoseTrailEndsAtTheReferencesNose) {
   ASSERT_NE(trail, scene.lines.end());
   ASSERT_GE(trail->vertices.size(), 2u);
   const RateSample x = RatesRun(s.section<RatesState>()).sampleAt(s.section<RatesState>().time);
-  const Eigen::Vector3f end = trail->vertices.back().position - gimbal_lab::kGimbalCenter;
+  const Eigen::Vector3f end = trail->vertices.back().position - scene::kGimbalCenter;
   EXPECT_GT(end.normalized().dot(x.reference.toActive().col(0).cast<float>()), 0.99999f);
 }
 

@@ -1,12 +1,12 @@
-#include "labs/gimbal/gimbal_scene.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <string>
 
 #include "core/euler.hpp"
+#include "labs/gimbal/gimbal_model.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
+#include "scene/euler_gimbal.hpp"
 #include "scene/models.hpp"
 #include "scene_queries.hpp"
 
@@ -60,8 +60,8 @@ TEST(GimbalScene, AircraftAttitudeIsTheSequencesMatrix) {
           eulerToMatrix(*parsed, Eigen::Vector3d(deg2rad(a), deg2rad(b), deg2rad(c)));
       EXPECT_TRUE(R.isApprox(core.cast<float>(), 1e-6f)) << seq << " " << a << " " << b << " " << c;
       EXPECT_TRUE(R.isApprox(peer(seq, a, b, c).cast<float>(), 1e-5f)) << seq;
-      EXPECT_TRUE(
-          Eigen::Vector3f(aircraft[0]->model.topRightCorner<3, 1>()).isApprox(kGimbalCenter));
+      EXPECT_TRUE(Eigen::Vector3f(aircraft[0]->model.topRightCorner<3, 1>())
+                      .isApprox(scene::kGimbalCenter));
     }
   }
 }
@@ -69,7 +69,7 @@ TEST(GimbalScene, AircraftAttitudeIsTheSequencesMatrix) {
 TEST(GimbalScene, AxlesAreTheGimbalAxesAndTheInnerOneIsABodyAxis) {
   for (const std::string& seq : kSequences) {
     const Scene s = sceneOf(gimbal(seq, 30, 50, -20));
-    const auto axles = batches(s, kTagAxle);
+    const auto axles = batches(s, scene::kTagAxle);
     ASSERT_EQ(axles.size(), 3u);
     const auto parsed = EulerSequence::parse(seq);
     const EulerSequence nested = parsed->toIntrinsic();
@@ -78,7 +78,7 @@ TEST(GimbalScene, AxlesAreTheGimbalAxesAndTheInnerOneIsABodyAxis) {
     for (int n = 0; n < 3; ++n) {
       const auto& v = axles[static_cast<std::size_t>(n)]->vertices;
       dirs[static_cast<std::size_t>(n)] = (v[1].position - v[0].position).normalized();
-      EXPECT_TRUE(((v[0].position + v[1].position) / 2).isApprox(kGimbalCenter));
+      EXPECT_TRUE(((v[0].position + v[1].position) / 2).isApprox(scene::kGimbalCenter));
     }
     // a1 is the fixed first axis; a3 turns with the body: it is R's column k.
     EXPECT_TRUE(dirs[0].isApprox(Eigen::Vector3f::Unit(nested.axes[0]), 1e-5f)) << seq;
@@ -114,7 +114,7 @@ TEST(GimbalScene, HighlightAppearsExactlyAtLock) {
     const Scene s = sceneOf(gimbal(k.seq, k.a, k.b, k.c));
     EXPECT_EQ(hasHighlight(s), k.locked) << k.seq << " " << k.a << " " << k.b << " " << k.c;
     // The highlighted axles are a1 and a3, and they are parallel.
-    const auto axles = batches(s, kTagAxle);
+    const auto axles = batches(s, scene::kTagAxle);
     ASSERT_EQ(axles.size(), 3u);
     for (std::size_t n = 0; n < 3; ++n) {
       const bool lit = (axles[n]->vertices[0].color.head<3>() - kLockHighlight).norm() < 1e-6f;
@@ -167,7 +167,7 @@ TEST(GimbalScene, OuterAndMiddleRingsFoldIntoOnePlaneAtLock) {
 
 TEST(GimbalScene, ProperEulerRingsOnTheSameAxisStillLookApartAndTheLabelsNameTheRings) {
   const Scene s = sceneOf(gimbal("ZXZ", 30, 40, 20));
-  const auto axles = batches(s, kTagAxle);
+  const auto axles = batches(s, scene::kTagAxle);
   ASSERT_EQ(axles.size(), 3u);
   const Eigen::Vector3f outer = axles[0]->vertices[0].color.head<3>();
   const Eigen::Vector3f inner = axles[2]->vertices[0].color.head<3>();
@@ -181,11 +181,11 @@ TEST(GimbalScene, ProperEulerRingsOnTheSameAxisStillLookApartAndTheLabelsNameThe
 }
 
 TEST(GimbalScene, ALessonCanKeepBackWhatTheLockDetermines) {
-  const GimbalModel m = GimbalModel::of(gimbal("ZYX", 40, -90, 15).section<GimbalState>());
-  const Camera camera = autoCamera(16.0f / 9);
-  EXPECT_NE(labelContaining(buildScene(m, camera), "is determined"), nullptr);
-  EXPECT_EQ(labelContaining(buildScene(m, camera, false), "is determined"), nullptr);
-  EXPECT_NE(labelContaining(buildScene(m, camera, false), "gimbal lock"), nullptr);
+  const GimbalModel m = modelOf(gimbal("ZYX", 40, -90, 15).section<GimbalState>());
+  const Camera camera = scene::eulerGimbalCamera(16.0f / 9);
+  EXPECT_NE(labelContaining(scene::eulerGimbalScene(m, camera), "is determined"), nullptr);
+  EXPECT_EQ(labelContaining(scene::eulerGimbalScene(m, camera, false), "is determined"), nullptr);
+  EXPECT_NE(labelContaining(scene::eulerGimbalScene(m, camera, false), "gimbal lock"), nullptr);
 }
 
 TEST(GimbalScene, RingsAreColouredByTheirAxis) {

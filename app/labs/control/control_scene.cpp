@@ -6,8 +6,9 @@
 #include <string>
 
 #include "labs/camera_presets.hpp"
-#include "labs/control/spacecraft.hpp"
 #include "scene/draw.hpp"
+#include "scene/framing.hpp"
+#include "scene/spacecraft.hpp"
 
 namespace gimbal::labs::control {
 
@@ -50,8 +51,9 @@ LineBatch path(const char* tag, const ControlRun& run, std::size_t last, const V
 // two ghosts at about the same attitude stand one above the other.
 void addGhost(Scene& scene, const std::shared_ptr<const Mesh>& mesh, const EulerParams& q,
               const std::string& label, const Vector3f& labelOffset, const Vector3f& color) {
-  scene.meshes.push_back({mesh, placement(q.toActive(), Vector3f::Zero()), ghostMaterial()});
-  scene.labels.push_back({rotationOf(q) * (1.15f * kNoseTip) + labelOffset, label, opaque(color)});
+  scene.meshes.push_back({mesh, placement(q.toActive(), Vector3f::Zero()), scene::ghostMaterial()});
+  scene.labels.push_back(
+      {rotationOf(q) * (1.15f * scene::kNoseTip) + labelOffset, label, opaque(color)});
 }
 
 // An arrow from the centre for a body-frame vector, drawn on top of the spacecraft.
@@ -70,7 +72,7 @@ void addEigenaxis(Scene& scene, const Eigen::Matrix3f& R, const RemainingTurn& t
   const Vector3f axis = R * turn.axis.cast<float>();
   LineBatch b = batch(kTagEigenaxis, 2.5f, false);
   segment(b, -kEigenaxisReach * axis, kEigenaxisReach * axis, kEigenaxisColor);
-  const Vector3f nose = R * kNoseTip;
+  const Vector3f nose = R * scene::kNoseTip;
   const int steps = std::max(8, static_cast<int>(std::ceil(turn.angle / (2 * kPi) * 96)));
   for (int i = 0; i + 1 < steps; i += 2) {
     const auto at = [&](int j) {
@@ -92,37 +94,38 @@ double errorDegrees(const SimulationSample& sample) {
 
 Camera autoCamera(float aspect) {
   // From the front right, 30° up; the sphere holds the solar panels and the longest arrows.
-  return labs::frameSphere(Vector3f(0.0f, 0.0f, -0.3f), 4.2f, Vector3f(8.8f, -7.8f, 7.2f), aspect);
+  return scene::frameSphere(Vector3f(0.0f, 0.0f, -0.3f), 4.2f, Vector3f(8.8f, -7.8f, 7.2f), aspect);
 }
 
 Scene buildScene(const ControlModel& model, const Camera& camera) {
   Scene scene;
   scene.camera = camera;
-  setSpaceSky(scene.environment);
+  scene::setSpaceSky(scene.environment);
 
-  const SpacecraftModels& lib = spacecraftModels();
+  const scene::SpacecraftModels& lib = scene::spacecraftModels();
   const ControlRun& run = *model.run;
   const SimulationSample& now = model.now();
   const Eigen::Matrix3f R = rotationOf(now.state.q);
 
   scene.meshes.push_back(
-      {lib.body, placement(now.state.q.toActive(), Vector3f::Zero()), foilMaterial()});
-  scene.labels.push_back({R * (1.15f * kNoseTip), "nose", kNoseColor});
-  scene.lines.push_back(path(kTagNosePath, run, model.index, kNoseTip, kNoseColor));
-  scene.lines.push_back(path(kTagPanelPath, run, model.index, kPanelTip, kPanelColor));
+      {lib.body, placement(now.state.q.toActive(), Vector3f::Zero()), scene::foilMaterial()});
+  scene.labels.push_back({R * (1.15f * scene::kNoseTip), "nose", kNoseColor});
+  scene.lines.push_back(path(kTagNosePath, run, model.index, scene::kNoseTip, kNoseColor));
+  scene.lines.push_back(path(kTagPanelPath, run, model.index, scene::kPanelTip, kPanelColor));
 
   if (errorDegrees(now) > kGhostToleranceDeg) {
     addGhost(scene, lib.desiredGhost, run.controller.desired, "desired q_d", Vector3f::Zero(),
-             kDesiredGhostColor);
+             scene::kDesiredGhostColor);
   }
   // Not the same test: at η_e = −1 the plain law still has a whole turn to go.
   const RemainingTurn turn = remainingTurn(run.controller, now.qe);
   if (rad2deg(turn.angle) > kGhostToleranceDeg) addEigenaxis(scene, R, turn);
   if (const SimulationSample* other = model.otherNow()) {
     const std::string name = std::string(lawName(model.other->law)) + " law";
-    addGhost(scene, lib.otherGhost, other->state.q, name, Vector3f(0, 0, -0.45f), kOtherGhostColor);
-    scene.lines.push_back(path(kTagOtherPath, *model.other, model.index, kNoseTip,
-                               withAlpha(kOtherGhostColor, 0.9f)));
+    addGhost(scene, lib.otherGhost, other->state.q, name, Vector3f(0, 0, -0.45f),
+             scene::kOtherGhostColor);
+    scene.lines.push_back(path(kTagOtherPath, *model.other, model.index, scene::kNoseTip,
+                               withAlpha(scene::kOtherGhostColor, 0.9f)));
   }
   addArrow(scene, kTagRate, R, now.state.omega, kRateScale, "ω", kRateColor);
   addArrow(scene, kTagTorque, R, now.torque, kTorqueScale, "u", kTorqueColor);

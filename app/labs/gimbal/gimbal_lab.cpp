@@ -6,9 +6,9 @@
 
 #include "labs/camera_presets.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
-#include "labs/gimbal/gimbal_scene.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/sweep.hpp"
+#include "scene/euler_gimbal.hpp"
 #include "state/json_fields.hpp"
 #include "text/printable.hpp"
 
@@ -59,10 +59,10 @@ void GimbalLab::validate(const AppState& state) const {
 }
 
 GimbalView::GimbalView(const GimbalState& state, Readouts hidden)
-    : state_(state), model_(GimbalModel::of(state)), hidden_(hidden) {}
+    : state_(state), model_(modelOf(state)), hidden_(hidden) {}
 
 scene::Scene GimbalView::scene(const scene::Camera& camera) const {
-  return buildScene(model_, camera, !(hidden_ & kDetermined));
+  return scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
 }
 
 void GimbalView::drawReadout(const ui::PanelStyle& style) const {
@@ -82,13 +82,13 @@ void GimbalLab::drawControls(AppState& state, ui::Widgets& widgets) const {
 }
 
 scene::Camera GimbalLab::autoCamera(const AppState&, float aspect) const {
-  return gimbal_lab::autoCamera(aspect);
+  return scene::eulerGimbalCamera(aspect);
 }
 
 std::vector<CameraPreset> GimbalLab::cameraPresets() const { return autoSideTopPresets(); }
 
 scene::Camera GimbalLab::presetCamera(CameraView view, const AppState& state, float aspect) const {
-  return autoSideTopCamera(view, autoCamera(state, aspect), kGimbalCenter, 15.0f);
+  return autoSideTopCamera(view, autoCamera(state, aspect), scene::kGimbalCenter, 15.0f);
 }
 
 const std::vector<Parameter>& GimbalLab::parameters() const {

@@ -58,8 +58,10 @@ std::string matrixText(const Eigen::Matrix3d& R) {
 }
 
 void lockAnswer(const GimbalState& s, const GimbalModel& m) {
-  const double together = (matrixWithOffsets(s, 30.0, 30.0) - m.R).cwiseAbs().maxCoeff();
-  const double opposite = (matrixWithOffsets(s, 30.0, -30.0) - m.R).cwiseAbs().maxCoeff();
+  const double together =
+      (matrixWithOffsets(s.sequence, anglesDeg(s), 30.0, 30.0) - m.R).cwiseAbs().maxCoeff();
+  const double opposite =
+      (matrixWithOffsets(s.sequence, anglesDeg(s), 30.0, -30.0) - m.R).cwiseAbs().maxCoeff();
   wrapped(kAnswer,
           "Moving α and γ by +30° together changes R by at most %.4f; moving them "
           "opposite ways (+30°, −30°) changes it by at most %.4f.",
@@ -287,7 +289,7 @@ std::vector<LessonStep> GimbalLab::lessonSteps() {
        [](AppState& s) { gimbalAt(s, "ZYX", 0.0, 0.0, 180.0); },
        [](AppState& s) {
          const EulerParams::AxisAngle turn =
-             GimbalModel::of(s.section<GimbalState>()).product.toAxisAngle();
+             modelOf(s.section<GimbalState>()).product.toAxisAngle();
          ImGui::Text("as an axis and angle: axis (%.3f, %.3f, %.3f), %.1f°",
                      printable(turn.axis.x(), 3), printable(turn.axis.y(), 3),
                      printable(turn.axis.z(), 3), rad2deg(turn.angle));

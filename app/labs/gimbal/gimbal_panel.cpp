@@ -6,34 +6,12 @@
 #include "labs/gimbal/gimbal_conventions.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "scene/draw.hpp"
+#include "scene/euler_gimbal.hpp"
+#include "ui/sequence_picker.hpp"
 
 namespace gimbal::labs::gimbal_lab {
 
 using namespace gimbal::ui;
-
-void sequencePicker(EulerSequence& seq, double& first, double& third, Widgets& widgets) {
-  const std::string active = seq.name();
-  ImGui::SetNextItemWidth(100 * uiUnit());
-  if (ImGui::BeginCombo("##sequence", active.c_str())) {
-    const auto& names = EulerSequence::allNames();
-    const std::size_t half = names.size() / 2;  // 12 intrinsic, then 12 extrinsic
-    for (std::size_t i = seq.intrinsic ? 0 : half; i < (seq.intrinsic ? half : names.size()); ++i) {
-      if (ImGui::Selectable(names[i].c_str(), active == names[i])) {
-        seq = *EulerSequence::parse(names[i]);
-        widgets.changed = true;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  for (const bool intrinsic : {true, false}) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(intrinsic ? "intrinsic" : "extrinsic", seq.intrinsic == intrinsic) &&
-        seq.intrinsic != intrinsic) {
-      switchKind(seq, first, third);
-      widgets.changed = true;
-    }
-  }
-}
 
 namespace {
 
@@ -46,7 +24,7 @@ void secondSolution(const GimbalModel& model) {
   }
   const Eigen::Vector3d s = rad2deg(1.0) * *model.solution.second;
   ImGui::TextColored(kDim, "second solution: α = %.1f°   β = %.*f°   γ = %.1f°", printable(s[0], 1),
-                     model.middleDecimals(), s[1], printable(s[2], 1));
+                     scene::middleDecimals(model), s[1], printable(s[2], 1));
 }
 
 void quaternionText(const char* label, const EulerParams& q) {
@@ -109,7 +87,7 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
               seq.intrinsic ? "intrinsic (moving axes)" : "extrinsic (fixed axes)");
   // Near lock β gets the digits that keep it from reading as the lock itself.
   const double distance = model.lockDistanceDeg;
-  const int betaDigits = model.middleDecimals();
+  const int betaDigits = scene::middleDecimals(model);
   ImGui::Text("α = %.1f°   β = %.*f°   γ = %.1f°", state.alphaDeg, betaDigits, state.betaDeg,
               state.gammaDeg);
   secondSolution(model);
@@ -197,7 +175,7 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
 }
 
 void drawControls(GimbalState& state, Widgets& widgets) {
-  sequencePicker(state.sequence, state.alphaDeg, state.gammaDeg, widgets);
+  ui::sequencePicker(state.sequence, state.alphaDeg, state.gammaDeg, widgets);
   widgets.angle("α", "alpha", state.alphaDeg, -180.0, 180.0);
   widgets.angle("β", "beta", state.betaDeg, -180.0, 180.0);
   widgets.angle("γ", "gamma", state.gammaDeg, -180.0, 180.0);

@@ -1,7 +1,7 @@
 // The gimbal lab's panels: the readout (the matrix with the lock's pinned entries, the
 // Euler parameters and the extraction's branch, det[a1 a2 a3], the lock) and its part of
-// the Controls panel (sequence picker, angle sliders, snaps, active/passive). The readout ends
-// with the conventions section (gimbal_conventions.hpp).
+// the Controls panel (ui/sequence_picker.hpp, angle sliders, snaps, active/passive). The
+// readout ends with the conventions section (gimbal_conventions.hpp).
 #pragma once
 
 #include "labs/gimbal/gimbal_model.hpp"
@@ -19,10 +19,5 @@ inline constexpr Readouts kConventions = 1u << 3;  // "in other tools" (gimbal_c
 void drawReadout(const GimbalState& state, const GimbalModel& model, const ui::PanelStyle& style,
                  Readouts hidden);
 void drawControls(GimbalState& state, ui::Widgets& widgets);
-
-// The 12 sequences of the active kind by name ("ZYX", or "xyz" when extrinsic), and
-// intrinsic or extrinsic: switching kind keeps the rotation of the angles `first` and
-// `third` (as written) by reversing both (switchKind).
-void sequencePicker(EulerSequence& sequence, double& first, double& third, ui::Widgets& widgets);
 
 }  // namespace gimbal::labs::gimbal_lab

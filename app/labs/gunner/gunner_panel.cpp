@@ -6,6 +6,7 @@
 #include "core/euler.hpp"
 #include "labs/gunner/gunner_scene.hpp"
 #include "labs/gunner/gunner_state.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::labs::gunner {
 

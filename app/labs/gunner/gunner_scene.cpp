@@ -11,7 +11,9 @@
 #include "labs/gunner/aim_exercise.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "scene/draw.hpp"
+#include "scene/framing.hpp"
 #include "scene/models.hpp"
+#include "text/number_text.hpp"
 #include "ui/widgets.hpp"
 
 namespace gimbal::labs::gunner {
@@ -81,7 +83,7 @@ GunnerMount mountOf(const GunnerState& s) {
 }
 
 int cosDecimals(const GunnerMount& mount) {
-  return mount.effectiveDof() == 2 ? ui::decimalsApart(mount.singularValues()[1], 3) : 3;
+  return mount.effectiveDof() == 2 ? decimalsApart(mount.singularValues()[1], 3) : 3;
 }
 
 Camera autoCamera(const GunnerState& state, float aspect) {
@@ -113,7 +115,7 @@ Camera autoCamera(const GunnerState& state, float aspect) {
       subject.push_back(where + offset);
     }
   }
-  return labs::framePoints(subject, direction, aspect);
+  return scene::framePoints(subject, direction, aspect);
 }
 
 std::optional<Eigen::Vector3d> skyDirection(const Eigen::Vector3f& origin,

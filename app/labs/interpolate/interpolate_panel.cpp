@@ -2,10 +2,10 @@
 
 #include <algorithm>
 
-#include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/interpolate/interpolate_scene.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
 #include "ui/plot.hpp"
+#include "ui/sequence_picker.hpp"
 
 namespace gimbal::labs::interpolation {
 
@@ -95,7 +95,7 @@ void drawControls(InterpolateState& s, Widgets& widgets) {
   ImGui::SameLine();
   // Switching intrinsic ↔ extrinsic keeps both attitudes: B's angles reverse with A's.
   const bool intrinsic = s.sequence.intrinsic;
-  gimbal_lab::sequencePicker(s.sequence, s.fromDeg[0], s.fromDeg[2], widgets);
+  ui::sequencePicker(s.sequence, s.fromDeg[0], s.fromDeg[2], widgets);
   if (s.sequence.intrinsic != intrinsic) std::swap(s.toDeg[0], s.toDeg[2]);
   widgets.triple("A", "from", s.fromDeg.data(), -180.0, 180.0, "%.1f°");
   widgets.triple("B", "to", s.toDeg.data(), -180.0, 180.0, "%.1f°");

@@ -3,8 +3,9 @@
 #include <string>
 
 #include "labs/camera_presets.hpp"
-#include "labs/control/spacecraft.hpp"
 #include "scene/draw.hpp"
+#include "scene/framing.hpp"
+#include "scene/spacecraft.hpp"
 
 namespace gimbal::labs::interpolation {
 
@@ -21,9 +22,9 @@ const Vector4f kEndColor{1.0f, 1.0f, 1.0f, 1.0f};
 // The ghosts of the paths not drawn in the livery, one flat colour each, built once.
 const std::shared_ptr<const Mesh>& ghostOf(Interpolation method) {
   static const std::array<std::shared_ptr<const Mesh>, 3> ghosts{
-      control::flatSpacecraft(methodColor(Interpolation::EulerLinear)),
-      control::flatSpacecraft(methodColor(Interpolation::Slerp)),
-      control::flatSpacecraft(methodColor(Interpolation::Nlerp))};
+      scene::flatSpacecraft(methodColor(Interpolation::EulerLinear)),
+      scene::flatSpacecraft(methodColor(Interpolation::Slerp)),
+      scene::flatSpacecraft(methodColor(Interpolation::Nlerp))};
   return ghosts[static_cast<std::size_t>(method)];
 }
 
@@ -99,14 +100,14 @@ Eigen::Vector3f methodColor(Interpolation method) {
 Camera autoCamera(float aspect) {
   // From the front left, 30° up, so the nose (x) turns toward the lower left; the sphere
   // holds the trails, the slerp axis and its label.
-  return labs::frameSphere(Vector3f::Zero(), kTrailRadius + 1.1f, Vector3f(8.8f, 7.8f, 7.2f),
-                           aspect);
+  return scene::frameSphere(Vector3f::Zero(), kTrailRadius + 1.1f, Vector3f(8.8f, 7.8f, 7.2f),
+                            aspect);
 }
 
 Scene buildScene(const InterpolateModel& m, const Camera& camera) {
   Scene scene;
   scene.camera = camera;
-  control::setSpaceSky(scene.environment);
+  scene::setSpaceSky(scene.environment);
 
   // Slerp in the livery when it is shown; otherwise the one path shown.
   const Interpolation solid = shows(m.state.show, Interpolation::Slerp) ? Interpolation::Slerp
@@ -118,12 +119,12 @@ Scene buildScene(const InterpolateModel& m, const Camera& camera) {
     if (!shows(m.state.show, method)) continue;
     const EulerParams& q = m.at(method);
     const bool livery = method == solid;
-    scene.meshes.push_back({livery ? control::spacecraftModels().body : ghostOf(method),
+    scene.meshes.push_back({livery ? scene::spacecraftModels().body : ghostOf(method),
                             placement(q.toActive(), Vector3f::Zero()),
-                            livery ? control::foilMaterial() : control::ghostMaterial()});
+                            livery ? scene::foilMaterial() : scene::ghostMaterial()});
     // The labels stand one above the other when the bodies are close.
     scene.labels.push_back(
-        {q.toActive().cast<float>() * (1.15f * control::kNoseTip) + Vector3f(0, 0, labelLift),
+        {q.toActive().cast<float>() * (1.15f * scene::kNoseTip) + Vector3f(0, 0, labelLift),
          methodName(method), opaque(methodColor(method))});
     labelLift -= 0.4f;
     scene.lines.push_back(trail("nose", 0, m, m.run->path(method)));

@@ -3,9 +3,10 @@
 #include <string>
 
 #include "labs/camera_presets.hpp"
-#include "labs/control/spacecraft.hpp"
 #include "scene/draw.hpp"
+#include "scene/framing.hpp"
 #include "scene/models.hpp"
+#include "scene/spacecraft.hpp"
 
 namespace gimbal::labs::inertial {
 
@@ -55,7 +56,7 @@ const std::shared_ptr<const Mesh>& clusterMesh() {
 }
 
 const std::shared_ptr<const Mesh>& vehicleGhost() {
-  static const std::shared_ptr<const Mesh> mesh = control::flatSpacecraft({0.85f, 0.80f, 0.65f});
+  static const std::shared_ptr<const Mesh> mesh = scene::flatSpacecraft({0.85f, 0.80f, 0.65f});
   return mesh;
 }
 
@@ -113,14 +114,14 @@ Eigen::Vector3f roleColor(GimbalRole role) {
 Camera autoCamera(float aspect) {
   // From the front right, 25° up; the sphere holds the vehicle, whose solar panels' corners
   // reach farthest, in any attitude.
-  const float reach = 1.02f * kVehicleScale * control::kPanelTip.norm();
-  return labs::frameSphere(Vector3f::Zero(), reach, Vector3f(7.0f, -8.5f, 5.0f), aspect);
+  const float reach = 1.02f * kVehicleScale * scene::kPanelTip.norm();
+  return scene::frameSphere(Vector3f::Zero(), reach, Vector3f(7.0f, -8.5f, 5.0f), aspect);
 }
 
 Scene buildScene(const PlatformModel& m, const Camera& camera) {
   Scene scene;
   scene.camera = camera;
-  control::setSpaceSky(scene.environment);
+  scene::setSpaceSky(scene.environment);
   const PlatformSample& s = m.now();
   const bool four = m.state.view == PlatformView::Four;
   // At lock the outermost and innermost axles line up (three gimbals), or the pitch and
@@ -157,10 +158,10 @@ Scene buildScene(const PlatformModel& m, const Camera& camera) {
 
   Eigen::Matrix4f vehicle = placement(s.q.toActive(), Vector3f::Zero());
   vehicle.topLeftCorner<3, 3>() *= kVehicleScale;
-  Material ghost = control::ghostMaterial();
+  Material ghost = scene::ghostMaterial();
   ghost.opacity = 0.15f;
   scene.meshes.push_back({vehicleGhost(), vehicle, ghost});
-  scene.labels.push_back({s.q.toActive().cast<float>() * (kVehicleScale * control::kNoseTip),
+  scene.labels.push_back({s.q.toActive().cast<float>() * (kVehicleScale * scene::kNoseTip),
                           "vehicle nose", opaque(Vector3f(0.85f, 0.80f, 0.65f))});
   return scene;
 }

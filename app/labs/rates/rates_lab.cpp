@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "labs/camera_presets.hpp"
-#include "labs/gimbal/gimbal_scene.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_scene.hpp"
 #include "labs/rates/rates_state.hpp"
+#include "scene/euler_gimbal.hpp"
 #include "state/json_fields.hpp"
 
 namespace gimbal::labs::rates {
@@ -108,7 +108,7 @@ scene::Camera RatesLab::autoCamera(const AppState&, float aspect) const {
 std::vector<CameraPreset> RatesLab::cameraPresets() const { return autoSideTopPresets(); }
 
 scene::Camera RatesLab::presetCamera(CameraView view, const AppState& state, float aspect) const {
-  return autoSideTopCamera(view, autoCamera(state, aspect), gimbal_lab::kGimbalCenter, 17.0f);
+  return autoSideTopCamera(view, autoCamera(state, aspect), scene::kGimbalCenter, 17.0f);
 }
 
 const std::vector<Parameter>& RatesLab::parameters() const {

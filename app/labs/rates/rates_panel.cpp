@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include "core/kinematics.hpp"
-#include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/rates/rates_colors.hpp"
 #include "labs/rates/rates_state.hpp"
 #include "ui/plot.hpp"
+#include "ui/sequence_picker.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -145,7 +145,7 @@ void drawControls(RatesState& state, Widgets& widgets) {
   widgets.number("r", "r", state.omegaDegPerS[2], -90.0, 90.0, "%.2f °/s");
   ImGui::Text("start");
   ImGui::SameLine();
-  gimbal_lab::sequencePicker(state.sequence, state.startDeg[0], state.startDeg[2], widgets);
+  ui::sequencePicker(state.sequence, state.startDeg[0], state.startDeg[2], widgets);
   widgets.angle("α₀", "start-alpha", state.startDeg[0], -180.0, 180.0);
   widgets.angle("β₀", "start-beta", state.startDeg[1], -180.0, 180.0);
   widgets.angle("γ₀", "start-gamma", state.startDeg[2], -180.0, 180.0);

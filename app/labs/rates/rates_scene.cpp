@@ -3,11 +3,11 @@
 #include <cstdio>
 
 #include "labs/camera_presets.hpp"
-#include "labs/gimbal/gimbal_scene.hpp"
-#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/rates/rates_colors.hpp"
 #include "labs/rates/rates_state.hpp"
 #include "scene/draw.hpp"
+#include "scene/euler_gimbal.hpp"
+#include "scene/framing.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -26,7 +26,7 @@ void addGhost(Scene& scene, const char* tag, const Eigen::Matrix3d& R, const Vec
               const std::string& label) {
   const Eigen::Matrix3f r = R.cast<float>();
   const auto at = [&](float x, float y, float z) {
-    return Vector3f(gimbal_lab::kGimbalCenter + r * Vector3f(x, y, z));
+    return Vector3f(scene::kGimbalCenter + r * Vector3f(x, y, z));
   };
   LineBatch ghost = batch(tag, 3.0f, false);
   segment(ghost, at(-1.1f, 0, 0), at(1.6f, 0, 0), color);          // fuselage
@@ -47,28 +47,23 @@ std::string ghostLabel(const char* what, double errorDeg) {
 
 Camera autoCamera(float aspect) {
   // The gimbal lab's view, with room for the nose trail outside the rings.
-  const Camera gimbal = gimbal_lab::autoCamera(aspect);
-  return labs::frameSphere(gimbal_lab::kGimbalCenter, kTrailRadius + 0.6f,
-                           gimbal.eye - gimbal.target, aspect);
+  const Camera gimbal = scene::eulerGimbalCamera(aspect);
+  return scene::frameSphere(scene::kGimbalCenter, kTrailRadius + 0.6f, gimbal.eye - gimbal.target,
+                            aspect);
 }
 
 Scene buildScene(const RatesState& state, const RateSample& sample, const RatesRun& run,
                  const Camera& camera) {
-  GimbalState rings;
-  rings.sequence = state.sequence;
   const Eigen::Vector3d euler = rad2deg(1.0) * sample.referenceEuler.angles;
-  rings.alphaDeg = euler[0];
-  rings.betaDeg = euler[1];
-  rings.gammaDeg = euler[2];
-  Scene scene = gimbal_lab::buildScene(gimbal_lab::GimbalModel::of(rings), camera);
+  Scene scene = scene::eulerGimbalScene(GimbalModel::of(state.sequence, euler), camera);
 
   // The nose's path so far: the run's points up to now, then the exact present.
   const RatesRun::Series& series = run.series();
   std::vector<Vector3f> trail;
   for (std::size_t i = 0; i < series.t.size() && series.t[i] < sample.t; ++i) {
-    trail.push_back(gimbal_lab::kGimbalCenter + kTrailRadius * series.nose[i].cast<float>());
+    trail.push_back(scene::kGimbalCenter + kTrailRadius * series.nose[i].cast<float>());
   }
-  trail.push_back(gimbal_lab::kGimbalCenter +
+  trail.push_back(scene::kGimbalCenter +
                   kTrailRadius * sample.reference.toActive().col(0).cast<float>());
   LineBatch path = batch(kTagNoseTrail, 2.5f, true);
   for (std::size_t i = 1; i < trail.size(); ++i) segment(path, trail[i - 1], trail[i], kTrailColor);

@@ -1,4 +1,4 @@
-#include "labs/control/spacecraft.hpp"
+#include "scene/spacecraft.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -6,12 +6,9 @@
 #include "core/euler.hpp"
 #include "scene/meshes.hpp"
 
-namespace gimbal::labs::control {
+namespace gimbal::scene {
 
 namespace {
-
-using scene::Color;
-using scene::Mesh;
 
 constexpr float kPiF = static_cast<float>(kPi);
 
@@ -40,9 +37,9 @@ Eigen::Affine3f alongY(const Eigen::Vector3f& from, float sign) {
 }
 
 // A ring of `radius` around the x axis at `x`, for the dish's loft.
-scene::LoftSection ringAt(float x, float radius, const Color& color) {
+LoftSection ringAt(float x, float radius, const Color& color) {
   constexpr int kPoints = 32;
-  scene::LoftSection ring;
+  LoftSection ring;
   for (int i = 0; i < kPoints; ++i) {
     const float a = 2 * kPiF * static_cast<float>(i) / kPoints;
     ring.push_back({{x, radius * std::cos(a), radius * std::sin(a)}, color});
@@ -51,16 +48,16 @@ scene::LoftSection ringAt(float x, float radius, const Color& color) {
 }
 
 Mesh buildSpacecraft(const Palette& p) {
-  scene::MeshBuilder b;
-  b.add(scene::makeBox({1.2f, 1.0f, 1.0f}, p.foil));
+  MeshBuilder b;
+  b.add(makeBox({1.2f, 1.0f, 1.0f}, p.foil));
   for (float side : {-1.0f, 1.0f}) {
-    b.add(scene::makeCylinder(0.04f, 0.4f, 12, p.boom), alongY({0, side * 0.5f, 0}, side));
-    b.add(scene::makeBox({0.9f, 1.9f, 0.04f}, p.panel), at({0, side * 1.85f, 0}));
+    b.add(makeCylinder(0.04f, 0.4f, 12, p.boom), alongY({0, side * 0.5f, 0}, side));
+    b.add(makeBox({0.9f, 1.9f, 0.04f}, p.panel), at({0, side * 1.85f, 0}));
   }
-  b.add(scene::makeCylinder(0.06f, 0.3f, 16, p.boom), alongX({0.6f, 0, 0}));
-  b.add(scene::makeLoft({ringAt(0.85f, 0.1f, p.dish), ringAt(1.1f, 0.6f, p.dish)}));
-  b.add(scene::makeCylinder(0.025f, kNoseTip.x() - 1.1f, 8, p.boom), alongX({1.1f, 0, 0}));
-  b.add(scene::makeCylinder(0.12f, 0.25f, 16, p.tracker), at({-0.25f, 0.2f, 0.5f}));
+  b.add(makeCylinder(0.06f, 0.3f, 16, p.boom), alongX({0.6f, 0, 0}));
+  b.add(makeLoft({ringAt(0.85f, 0.1f, p.dish), ringAt(1.1f, 0.6f, p.dish)}));
+  b.add(makeCylinder(0.025f, kNoseTip.x() - 1.1f, 8, p.boom), alongX({1.1f, 0, 0}));
+  b.add(makeCylinder(0.12f, 0.25f, 16, p.tracker), at({-0.25f, 0.2f, 0.5f}));
   return b.take();
 }
 
@@ -73,22 +70,22 @@ const SpacecraftModels& spacecraftModels() {
   return models;
 }
 
-scene::Material foilMaterial() {
-  scene::Material foil;
+Material foilMaterial() {
+  Material foil;
   foil.specular = 0.5f;
   foil.shininess = 24.0f;
   return foil;
 }
 
-scene::Material ghostMaterial() {
-  scene::Material ghost;
+Material ghostMaterial() {
+  Material ghost;
   ghost.specular = 0.0f;
   ghost.emissive = 0.5f;
   ghost.opacity = 0.4f;
   return ghost;
 }
 
-void setSpaceSky(scene::Environment& environment) {
+void setSpaceSky(Environment& environment) {
   environment.skyZenith = {0.02f, 0.03f, 0.08f};
   environment.skyHorizon = {0.07f, 0.08f, 0.15f};
   environment.drawGround = false;
@@ -98,4 +95,4 @@ std::shared_ptr<const Mesh> flatSpacecraft(const Eigen::Vector3f& color) {
   return std::make_shared<const Mesh>(buildSpacecraft(flat(color)));
 }
 
-}  // namespace gimbal::labs::control
+}  // namespace gimbal::scene

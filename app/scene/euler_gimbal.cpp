@@ -1,14 +1,13 @@
-#include "labs/gimbal/gimbal_scene.hpp"
+#include "scene/euler_gimbal.hpp"
 
 #include <string>
 
-#include "labs/camera_presets.hpp"
 #include "scene/draw.hpp"
+#include "scene/framing.hpp"
 #include "scene/models.hpp"
+#include "text/number_text.hpp"
 
-namespace gimbal::labs::gimbal_lab {
-
-using namespace gimbal::scene;
+namespace gimbal::scene {
 
 namespace {
 
@@ -31,14 +30,14 @@ Eigen::Matrix3d zTo(int axis) {
 
 }  // namespace
 
-Camera autoCamera(float aspect) {
+Camera eulerGimbalCamera(float aspect) {
   // A 3/4 view from the front left, 25° up, from azimuth 70°: the plane the outer and
   // middle rings fold into at lock faces the camera for both lock presets (α = 40° in
   // ZYX, and ZXZ). The sphere holds the rings, the axles and their labels.
-  return labs::frameSphere(kGimbalCenter, 3.9f, Vector3f(4.04f, 11.05f, 5.48f), aspect);
+  return frameSphere(kGimbalCenter, 3.9f, Vector3f(4.04f, 11.05f, 5.48f), aspect);
 }
 
-Scene buildScene(const GimbalModel& model, const Camera& camera, bool showDetermined) {
+Scene eulerGimbalScene(const GimbalModel& model, const Camera& camera, bool showDetermined) {
   Scene scene;
   scene.camera = camera;
   const Models& lib = models();
@@ -81,7 +80,7 @@ Scene buildScene(const GimbalModel& model, const Camera& camera, bool showDeterm
     scene.labels.push_back({kGimbalCenter + (reach + 0.25f) * a,
                             std::string(kRingNames[n]) + " a" + std::to_string(n + 1) + " " +
                                 kAxisNames[axis] + " " + kAngleNames[w] + " = " +
-                                degreesText(written[w], w == 1 ? model.middleDecimals() : 1),
+                                degreesText(written[w], w == 1 ? middleDecimals(model) : 1),
                             color});
   }
 
@@ -113,4 +112,8 @@ Scene buildScene(const GimbalModel& model, const Camera& camera, bool showDeterm
   return scene;
 }
 
-}  // namespace gimbal::labs::gimbal_lab
+int middleDecimals(const GimbalModel& model) {
+  return model.nearLock() ? decimalsApart(model.lockDistanceDeg, 3) : 1;
+}
+
+}  // namespace gimbal::scene
