@@ -18,6 +18,7 @@ endif()
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>
                     $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>)
 
+include(cmake/Rooms.cmake)
 if(EMSCRIPTEN)
   include(cmake/Web.cmake)
   add_subdirectory(core)

@@ -15,14 +15,14 @@ endfunction()
 
 # Whole-or-absent files: the state, layout and PNG writers share them.
 add_library(gimbal_files STATIC files/atomic_file.cpp)
-target_include_directories(gimbal_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gimbal_room(gimbal_files files)
 # Untrusted text made safe to echo in a one-line message.
 add_library(gimbal_text STATIC text/printable.cpp text/number_text.cpp)
-target_include_directories(gimbal_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gimbal_room(gimbal_text text)
 
 # Rotations typed by a person, checked and repaired the same way everywhere.
 add_library(gimbal_rotation_input STATIC rotation_input/rotation_input.cpp)
-target_include_directories(gimbal_rotation_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gimbal_room(gimbal_rotation_input rotation_input)
 target_link_libraries(gimbal_rotation_input PUBLIC gimbal_core PRIVATE gimbal_text)
 
 add_subdirectory(scene)
@@ -40,20 +40,20 @@ add_library(gimbal_state STATIC
   state/json_fields.cpp
   state/presets.cpp
   ${PRESETS_BASE}.cpp)
-target_include_directories(gimbal_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+gimbal_room(gimbal_state state)
+target_include_directories(gimbal_state PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gimbal_state
   PUBLIC gimbal_core gimbal_scene gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_rotation_input)
 add_library(gimbal_labs STATIC ${LAB_SOURCES})
-target_include_directories(gimbal_labs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gimbal_room(gimbal_labs labs)
 target_link_libraries(gimbal_labs
   PUBLIC gimbal_core gimbal_state gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_files)
 
 # One frame, composed the same way for the window, the browser and snapshot.
 add_library(gimbal_frame STATIC frame/frame_composer.cpp)
-target_include_directories(gimbal_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+gimbal_room(gimbal_frame frame)
 target_link_libraries(gimbal_frame PUBLIC gimbal_labs gimbal_render gimbal_scene gimbal_ui)
 
 # The window app; then the browser's page (make web) or the desktop's executable.
@@ -63,8 +63,8 @@ if(EMSCRIPTEN)
   return()
 endif()
 
-add_executable(gimbal-lab
-  main.cpp
+# The subcommands, and the executable that runs them.
+add_library(gimbal_cli STATIC
   cli/convert.cpp
   cli/numbers.cpp
   cli/simulate/control.cpp
@@ -77,7 +77,12 @@ add_executable(gimbal-lab
   cli/simulate/simulate.cpp
   cli/snapshot.cpp
   cli/window_command.cpp)
-target_link_libraries(gimbal-lab PRIVATE gimbal_core gimbal_frame gimbal_labs gimbal_render
-                                         gimbal_window gimbal_rotation_input CLI11::CLI11)
+gimbal_room(gimbal_cli cli)
+target_link_libraries(gimbal_cli
+  PUBLIC CLI11::CLI11
+  PRIVATE gimbal_core gimbal_frame gimbal_labs gimbal_render gimbal_rotation_input gimbal_state
+          gimbal_text gimbal_window nlohmann_json::nlohmann_json)
+add_executable(gimbal-lab main.cpp)
+target_link_libraries(gimbal-lab PRIVATE gimbal_cli gimbal_text)
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

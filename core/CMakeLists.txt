@@ -11,6 +11,6 @@ add_library(gimbal_core STATIC
   mount.cpp
   matrix.cpp
   gimbal_model.cpp)
-# Included with their prefix, "core/euler.hpp", from the project root.
-target_include_directories(gimbal_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Included with their prefix, "core/euler.hpp" (cmake/Rooms.cmake).
+gimbal_room(gimbal_core core)
 target_link_libraries(gimbal_core PUBLIC Eigen3::Eigen)

@@ -20,8 +20,9 @@ add_library(gimbal_render STATIC
   overlay.cpp
   label_layout.cpp
   ${SHADER_OUT}/shaders.cpp)
-target_include_directories(gimbal_render PUBLIC ${PROJECT_SOURCE_DIR}/app PRIVATE ${SHADER_OUT})
-target_link_libraries(gimbal_render PUBLIC Eigen3::Eigen gimbal_imgui)
+gimbal_room(gimbal_render render platform)
+target_include_directories(gimbal_render PRIVATE ${SHADER_OUT})
+target_link_libraries(gimbal_render PUBLIC gimbal_scene Eigen3::Eigen gimbal_imgui)
 
 if(EMSCRIPTEN)
   # The browser's one backend: Emscripten's GLFW on a WebGL2 canvas. ImGui's own backends

@@ -2,5 +2,5 @@
 # helpers the labs' scene builders share. Knows nothing of the state or the labs.
 add_library(gimbal_scene STATIC meshes.cpp biplane_parts.cpp models.cpp draw.cpp euler_gimbal.cpp framing.cpp
                                high_contrast.cpp spacecraft.cpp)
-target_include_directories(gimbal_scene PUBLIC ${PROJECT_SOURCE_DIR}/app)
+gimbal_room(gimbal_scene scene)
 target_link_libraries(gimbal_scene PUBLIC gimbal_core gimbal_text Eigen3::Eigen)

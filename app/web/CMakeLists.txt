@@ -8,7 +8,7 @@ add_executable(gimbal-lab
   browser.cpp
   browser_host.cpp
   session_files_web.cpp)
-target_include_directories(gimbal-lab PRIVATE ${PROJECT_SOURCE_DIR}/app)
+gimbal_room(gimbal-lab web)
 target_link_libraries(gimbal-lab PRIVATE gimbal_window gimbal_core gimbal_labs gimbal_render
                                          gimbal_scene gimbal_ui gimbal_files gimbal_text
                                          nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@ add_library(gimbal_window STATIC
   key_bindings.cpp
   layout.cpp
   loops.cpp)
-target_include_directories(gimbal_window PUBLIC ${PROJECT_SOURCE_DIR}/app)
+gimbal_room(gimbal_window window)
 target_link_libraries(gimbal_window
   PUBLIC gimbal_core gimbal_frame gimbal_labs gimbal_render gimbal_scene gimbal_ui
   PRIVATE gimbal_files nlohmann_json::nlohmann_json)

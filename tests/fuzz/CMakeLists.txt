@@ -1,11 +1,9 @@
 # libFuzzer targets (clang only: configure with CC=clang CXX=clang++ -DGIMBAL_SANITIZE=ON, as
 # `make fuzz` does). The project's libraries are built with the same instrumentation by the
 # top-level CMakeLists. Each target checks its invariants and aborts when one fails.
-set(FUZZ_APP ${PROJECT_SOURCE_DIR}/app)
 function(gimbal_fuzzer name)
-  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(fuzz_${name} fuzz_${name}.cpp ${F_SOURCES})
-  target_include_directories(fuzz_${name} PRIVATE ${FUZZ_APP})
+  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   list(APPEND GIMBAL_FUZZERS fuzz_${name})
@@ -13,12 +11,11 @@ function(gimbal_fuzzer name)
 endfunction()
 
 # The convert command line, through the same CLI11 set-up as gimbal-lab's main.
-gimbal_fuzzer(convert SOURCES ${FUZZ_APP}/cli/convert.cpp ${FUZZ_APP}/cli/numbers.cpp
-  LIBS gimbal_core gimbal_text gimbal_rotation_input CLI11::CLI11 nlohmann_json::nlohmann_json)
+gimbal_fuzzer(convert LIBS gimbal_cli gimbal_text)
 # The state file parser, and what it accepts saves and loads back.
 gimbal_fuzzer(state LIBS gimbal_labs)
-# The layout file parser (layout.cpp alone: the rest of the window needs GLFW).
-gimbal_fuzzer(layout SOURCES ${FUZZ_APP}/window/layout.cpp LIBS gimbal_labs gimbal_files)
+# The layout file parser.
+gimbal_fuzzer(layout LIBS gimbal_window gimbal_labs)
 # The core conversions with their invariants.
 gimbal_fuzzer(core LIBS gimbal_core)
 

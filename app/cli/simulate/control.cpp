@@ -10,6 +10,7 @@
 #include "cli/simulate/run_options.hpp"
 #include "cli/simulate/samples.hpp"
 #include "core/attitude.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
