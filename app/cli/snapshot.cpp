@@ -161,7 +161,7 @@ void writeImage(const render::Image& image, const std::string& path) {
 
 class Snapshotter {
  public:
-  Snapshotter(platform::Backend backend, bool highContrast) : highContrast_(highContrast) {
+  Snapshotter(backends::Backend backend, bool highContrast) : highContrast_(highContrast) {
     std::string error;
     renderer_ = render::HeadlessRenderer::create(backend, error);
     if (!renderer_) throw RuntimeFailure(error);
@@ -211,8 +211,8 @@ void runSnapshot(const SnapshotOptions& opt) {
   if (opt.output.empty())
     throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
   for (int size : {opt.width, opt.height}) checkImageSize(size);
-  platform::Backend backend;
-  if (!platform::parseBackend(opt.backend, backend)) {
+  backends::Backend backend;
+  if (!backends::parseBackend(opt.backend, backend)) {
     throw UsageError("unknown backend " + quoteValue(opt.backend) + "; valid: osmesa, egl, auto");
   }
   const AppState state = resolveState(opt);

@@ -14,7 +14,7 @@
 #include "labs/state_file.hpp"
 #include "state/presets.hpp"
 #include "window/layout.hpp"
-#include "window/window_app.hpp"
+#include "window/run_window.hpp"
 
 namespace gimbal::cli {
 

@@ -18,8 +18,8 @@ Labs::Labs() {
   labs_.push_back(std::make_unique<gimbal_lab::GimbalLab>());
   labs_.push_back(std::make_unique<rates::RatesLab>());
   labs_.push_back(std::make_unique<control::ControlLab>());
-  labs_.push_back(std::make_unique<interpolation::InterpolateLab>());
-  labs_.push_back(std::make_unique<inertial::PlatformLab>());
+  labs_.push_back(std::make_unique<interpolate::InterpolateLab>());
+  labs_.push_back(std::make_unique<platform::PlatformLab>());
 }
 
 Lab& Labs::of(std::string_view name) {

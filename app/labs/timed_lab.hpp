@@ -3,13 +3,39 @@
 // in seconds; the run is computed once per setting and kept while only the time changes.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
 #include "labs/lab.hpp"
-#include "labs/sweep.hpp"
 
 namespace gimbal::labs {
+
+// The play of a simulation's time: it runs `time` toward `end` and stops there; play
+// pressed at the end starts from 0 again.
+class TimePlayer {
+ public:
+  bool playing() const { return playing_; }
+  void setPlaying(double& time, double end, bool playing) {
+    playing_ = playing;
+    if (playing && time >= end) time = 0.0;
+  }
+  // `dt` simulated seconds later.
+  void step(double& time, double end, double dt) {
+    if (!playing_) return;
+    time = std::min(time + dt, end);
+    if (time >= end) playing_ = false;
+  }
+  void stop() { playing_ = false; }
+
+ private:
+  bool playing_ = false;
+};
+
+// The ',' and '.' keys of a lab that shows a time: they step the time shown (`time`) by
+// ∓`seconds`, within [0, `end`], and repeat while held.
+std::vector<LabKey> timeStepKeys(double& (*time)(AppState&), double (*end)(const AppState&),
+                                 double seconds);
 
 // A lab whose play runs its section's time to the end of the run, at playSpeed() simulated
 // seconds a second; play pressed at the end starts from 0 again.

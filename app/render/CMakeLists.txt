@@ -20,14 +20,14 @@ add_library(gimbal_render STATIC
   overlay.cpp
   label_layout.cpp
   ${SHADER_OUT}/shaders.cpp)
-gimbal_room(gimbal_render render platform)
+gimbal_room(gimbal_render render backends)
 target_include_directories(gimbal_render PRIVATE ${SHADER_OUT})
 target_link_libraries(gimbal_render PUBLIC gimbal_scene Eigen3::Eigen gimbal_imgui)
 
 if(EMSCRIPTEN)
   # The browser's one backend: Emscripten's GLFW on a WebGL2 canvas. ImGui's own backends
   # come with gimbal_imgui.
-  target_sources(gimbal_render PRIVATE ${PROJECT_SOURCE_DIR}/app/platform/web_context.cpp)
+  target_sources(gimbal_render PRIVATE ${PROJECT_SOURCE_DIR}/app/backends/web_context.cpp)
   return()
 endif()
 
@@ -46,10 +46,10 @@ set_target_properties(gimbal_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The desktop backends (OSMesa, EGL, GLFW), PNG files and the headless renderer.
 target_sources(gimbal_render PRIVATE
-  ${PROJECT_SOURCE_DIR}/app/platform/gl_context.cpp
-  ${PROJECT_SOURCE_DIR}/app/platform/osmesa_context.cpp
-  ${PROJECT_SOURCE_DIR}/app/platform/egl_context.cpp
-  ${PROJECT_SOURCE_DIR}/app/platform/glfw_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/gl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/osmesa_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/egl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/glfw_context.cpp
   imgui_impl_opengl3_glad.cpp
   image.cpp
   headless_renderer.cpp)
@@ -57,9 +57,9 @@ target_include_directories(gimbal_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_IN
 # Each backend includes its system's GL headers, which must not come before glad's in another
 # file of a unity batch; ImGui's backend is compiled with macros of its own.
 set_source_files_properties(
-  ${PROJECT_SOURCE_DIR}/app/platform/osmesa_context.cpp
-  ${PROJECT_SOURCE_DIR}/app/platform/egl_context.cpp
-  ${PROJECT_SOURCE_DIR}/app/platform/glfw_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/osmesa_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/egl_context.cpp
+  ${PROJECT_SOURCE_DIR}/app/backends/glfw_context.cpp
   imgui_impl_opengl3_glad.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The backend source includes "imgui_impl_opengl3.h" from its own folder's headers.

@@ -7,10 +7,10 @@
 namespace gimbal::render {
 
 std::unique_ptr<HeadlessRenderer> HeadlessRenderer::create(
-    platform::Backend backend, std::string& error, const OverlayOptions& overlay,
-    const platform::HeadlessLibraries& libraries) {
+    backends::Backend backend, std::string& error, const OverlayOptions& overlay,
+    const backends::HeadlessLibraries& libraries) {
   std::unique_ptr<HeadlessRenderer> headless(new HeadlessRenderer());
-  headless->context_ = platform::createHeadless(backend, error, libraries);
+  headless->context_ = backends::createHeadless(backend, error, libraries);
   if (!headless->context_) return nullptr;
   headless->glRenderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   headless->renderer_ = Renderer::create(error);

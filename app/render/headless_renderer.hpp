@@ -2,7 +2,7 @@
 // renderer, the overlay and one framebuffer, reused from frame to frame.
 //
 //   std::string error;
-//   auto renderer = HeadlessRenderer::create(platform::Backend::Auto, error);
+//   auto renderer = HeadlessRenderer::create(backends::Backend::Auto, error);
 //   if (!renderer) { /* print error, exit */ }
 //   std::function<void()> panels = [&] { /* ImGui::Begin ... */ };
 //   Image image = renderer->render(scene, 1280, 720, &panels, error);  // nullptr: no panels
@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "render/framebuffer.hpp"
 #include "render/image.hpp"
 #include "render/overlay.hpp"
@@ -30,8 +30,8 @@ class HeadlessRenderer {
   // Null with `error` naming each backend tried and why when no context can be made, or
   // the shader/font error.
   static std::unique_ptr<HeadlessRenderer> create(
-      platform::Backend backend, std::string& error, const OverlayOptions& overlay = {},
-      const platform::HeadlessLibraries& libraries = {});
+      backends::Backend backend, std::string& error, const OverlayOptions& overlay = {},
+      const backends::HeadlessLibraries& libraries = {});
   ~HeadlessRenderer();
   HeadlessRenderer(const HeadlessRenderer&) = delete;
   HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
@@ -58,7 +58,7 @@ class HeadlessRenderer {
  private:
   HeadlessRenderer() = default;
 
-  std::unique_ptr<platform::GlContext> context_;  // declared first: destroyed last
+  std::unique_ptr<backends::GlContext> context_;  // declared first: destroyed last
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<Overlay> overlay_;
   std::unique_ptr<Framebuffer> framebuffer_;

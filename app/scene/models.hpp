@@ -13,7 +13,7 @@ namespace gimbal::scene {
 
 // Colours of the Euler gimbal: a ring (and its axle) turning about X is red, Y green,
 // Z blue. At gimbal lock the two aligned axles take `kLockHighlight`, which nothing else
-// in either scene uses.
+// in a scene uses.
 Color axisColor(int axis);
 // A ring's own shade of its axis colour: the inner ring (0 outer, 1 middle, 2 inner) is
 // lighter, so the outer and inner rings of a proper Euler sequence (both Z in Z-X-Z)

@@ -4,11 +4,11 @@
 
 #include "labs/state_link.hpp"
 #include "web/browser.hpp"
-#include "window/app.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::web {
 
-std::string BrowserHost::shareState(const AppState& state, platform::WindowContext&) {
+std::string BrowserHost::shareState(const AppState& state, backends::WindowContext&) {
   shareLink(labs::stateFragment(state));
   return "copied a link to this scene";
 }

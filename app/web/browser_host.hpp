@@ -12,8 +12,8 @@ namespace gimbal::web {
 class BrowserHost : public window::Host {
  public:
   void fitLayout(window::Layout&) override {}  // the page decides the size
-  void placeWindow(platform::WindowContext&, const window::Layout&, bool, bool, bool) override {}
-  std::string shareState(const AppState& state, platform::WindowContext& window) override;
+  void placeWindow(backends::WindowContext&, const window::Layout&, bool, bool, bool) override {}
+  std::string shareState(const AppState& state, backends::WindowContext& window) override;
   bool hasCopyLinkButton() const override { return true; }
 
   bool publishesWidgetRects() const override { return true; }

@@ -12,7 +12,7 @@
 #include "text/printable.hpp"
 #include "web/browser.hpp"
 #include "web/browser_host.hpp"
-#include "window/app.hpp"
+#include "window/window_app.hpp"
 
 namespace {
 

@@ -3,7 +3,6 @@
 # differs between the two is their Host's (host.hpp): the desktop's is below, the browser's
 # in app/web/.
 add_library(gimbal_window STATIC
-  app.cpp
   camera_control.cpp
   commands.cpp
   frame_modes.cpp
@@ -11,7 +10,8 @@ add_library(gimbal_window STATIC
   input.cpp
   key_bindings.cpp
   layout.cpp
-  loops.cpp)
+  loops.cpp
+  window_app.cpp)
 gimbal_room(gimbal_window window)
 target_link_libraries(gimbal_window
   PUBLIC gimbal_core gimbal_frame gimbal_labs gimbal_render gimbal_scene gimbal_ui
@@ -22,5 +22,5 @@ endif()
 
 # The desktop: its host (a GLFW window on the monitors), its session files (a folder) and
 # runWindow.
-target_sources(gimbal_window PRIVATE desktop_host.cpp session_files.cpp window_app.cpp)
+target_sources(gimbal_window PRIVATE desktop_host.cpp session_files.cpp run_window.cpp)
 target_link_libraries(gimbal_window PRIVATE gimbal_glad glfw)

@@ -10,8 +10,8 @@
 #include "labs/panels.hpp"
 #include "labs/state_file.hpp"
 #include "text/printable.hpp"
-#include "window/app.hpp"
 #include "window/key_bindings.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::window {
 

@@ -10,7 +10,7 @@
 #include "files/atomic_file.hpp"
 #include "labs/state_file.hpp"
 #include "text/printable.hpp"
-#include "window/app.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::window {
 
@@ -40,7 +40,7 @@ void DesktopHost::fitLayout(Layout& layout) {
   layout.y.reset();
 }
 
-void DesktopHost::placeWindow(platform::WindowContext& window, const Layout& layout, bool sizeAsked,
+void DesktopHost::placeWindow(backends::WindowContext& window, const Layout& layout, bool sizeAsked,
                               bool firstRun, bool unpaced) {
   GLFWwindow* handle = window.handle();
   if (layout.x && layout.y && !sizeAsked) glfwSetWindowPos(handle, *layout.x, *layout.y);
@@ -64,7 +64,7 @@ void DesktopHost::placeWindow(platform::WindowContext& window, const Layout& lay
   });
 }
 
-std::string DesktopHost::shareState(const AppState& state, platform::WindowContext& window) {
+std::string DesktopHost::shareState(const AppState& state, backends::WindowContext& window) {
   glfwSetClipboardString(window.handle(), labs::stateToJson(state).c_str());
   return "copied the state (its JSON) to the clipboard";
 }

@@ -10,9 +10,9 @@ namespace gimbal::window {
 class DesktopHost : public Host {
  public:
   void fitLayout(Layout& layout) override;
-  void placeWindow(platform::WindowContext& window, const Layout& layout, bool sizeAsked,
+  void placeWindow(backends::WindowContext& window, const Layout& layout, bool sizeAsked,
                    bool firstRun, bool unpaced) override;
-  std::string shareState(const AppState& state, platform::WindowContext& window) override;
+  std::string shareState(const AppState& state, backends::WindowContext& window) override;
   bool hasCopyLinkButton() const override { return false; }
 
   // The X tests name a file in GIMBAL_LAB_WIDGET_RECTS to find the controls by.

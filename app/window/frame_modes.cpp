@@ -9,7 +9,7 @@
 #include "labs/state_file.hpp"
 #include "render/image.hpp"
 #include "text/printable.hpp"
-#include "window/app.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::window {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "state/state.hpp"
 #include "window/layout.hpp"
 
@@ -23,11 +23,11 @@ class Host {
   // The window just opened at the layout's size (or the one asked for, `sizeAsked`): where it
   // goes and how it is paced. `firstRun`: no layout was remembered yet; `unpaced`: frames as
   // fast as they come (the CI modes measure them).
-  virtual void placeWindow(platform::WindowContext& window, const Layout& layout, bool sizeAsked,
+  virtual void placeWindow(backends::WindowContext& window, const Layout& layout, bool sizeAsked,
                            bool firstRun, bool unpaced) = 0;
   // Ctrl+L: hands the state on (the desktop: its JSON on the clipboard; the browser: a link
   // to it); returns what the status line says.
-  virtual std::string shareState(const AppState& state, platform::WindowContext& window) = 0;
+  virtual std::string shareState(const AppState& state, backends::WindowContext& window) = 0;
   // Whether the panels offer a "copy link" button (the browser's).
   virtual bool hasCopyLinkButton() const = 0;
 

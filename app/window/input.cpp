@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
-#include "window/app.hpp"
 #include "window/camera_control.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::window {
 

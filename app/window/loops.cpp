@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <iostream>
 
-#include "window/app.hpp"
+#include "window/window_app.hpp"
 
 namespace gimbal::window {
 

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "render/framebuffer.hpp"
 #include "render/image.hpp"
 
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const std::string prefix = argv[1];
   const int width = std::stoi(argv[2]), height = std::stoi(argv[3]), frames = std::stoi(argv[4]);
   std::string error;
-  const auto context = platform::createHeadless(platform::Backend::Auto, error);
+  const auto context = backends::createHeadless(backends::Backend::Auto, error);
   render::Framebuffer framebuffer;
   if (!context || !framebuffer.resize(width, height, error)) {
     std::cerr << "gimbal-snapshot-floor: " << error << '\n';

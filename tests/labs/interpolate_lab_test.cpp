@@ -11,7 +11,7 @@
 #include "labs/state_file.hpp"
 #include "state/presets.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 namespace {
 
 const InterpolateLab& lab() {
@@ -220,4 +220,4 @@ TEST(InterpolatePlay, RunsTheTimeAtWallClockSpeedAndStopsAtB) {
 }
 
 }  // namespace
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -347,7 +347,7 @@ TEST_F(LessonSteps, ASmallKdDrainsVSlowlyAndSettlesLater) {
 
 TEST_F(LessonSteps, TheLongWayRoundHidesHowFarEachPathTurnsUntilRevealed) {
   go("The long way round");
-  EXPECT_EQ(hidden(), interpolation::kTurns);
+  EXPECT_EQ(hidden(), interpolate::kTurns);
   const std::string text = answer();
   EXPECT_SAYS(text, "slerp turns 340.0°");
   EXPECT_SAYS(text, "the turn is 20.0°");

@@ -12,7 +12,7 @@
 #include "scene/models.hpp"
 #include "state/presets.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 namespace {
 
 const PlatformLab& lab() { return dynamic_cast<const PlatformLab&>(registry().of("platform")); }
@@ -198,4 +198,4 @@ TEST(PlatformPlay, RunsTheTimeAtWallClockSpeedAndStopsAtTheEnd) {
 }
 
 }  // namespace
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

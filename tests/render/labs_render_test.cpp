@@ -36,7 +36,7 @@ std::size_t distinctColours(const render::Image& image) {
 
 TEST(EveryLab, RendersItsSceneAndPanelsHeadless) {
   std::string error;
-  const auto renderer = render::HeadlessRenderer::create(platform::Backend::Auto, error);
+  const auto renderer = render::HeadlessRenderer::create(backends::Backend::Auto, error);
   ASSERT_NE(renderer, nullptr) << error;
   std::vector<render::Image> images;
   for (const auto& lab : registry().all()) {

@@ -1,11 +1,11 @@
 // Costs of a 1280×720 snapshot: context creation, one frame with panels (with the sky and
 // ground kept from the frame before, and shaded anew), PNG encoding.
-// Run: build-render/tests/render/render_bench
+// Run: build/tests/render/render_bench
 #include <benchmark/benchmark.h>
 #include <imgui.h>
 #include <stb_image_write.h>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/image.hpp"
 
@@ -49,7 +49,7 @@ const std::function<void()> kPanels = [] {
 void BM_CreateOsMesaRenderer(benchmark::State& state) {
   for (auto _ : state) {
     std::string error;
-    auto renderer = HeadlessRenderer::create(gimbal::platform::Backend::OSMesa, error);
+    auto renderer = HeadlessRenderer::create(gimbal::backends::Backend::OSMesa, error);
     if (!renderer) state.SkipWithError(error.c_str());
   }
 }
@@ -59,7 +59,7 @@ BENCHMARK(BM_CreateOsMesaRenderer)->Unit(benchmark::kMillisecond)->UseRealTime()
 // same llvmpipe context.
 void BM_Frame(benchmark::State& state) {
   std::string error;
-  auto renderer = HeadlessRenderer::create(gimbal::platform::Backend::OSMesa, error);
+  auto renderer = HeadlessRenderer::create(gimbal::backends::Backend::OSMesa, error);
   if (!renderer) {
     state.SkipWithError(error.c_str());
     return;
@@ -76,7 +76,7 @@ BENCHMARK(BM_Frame)->Unit(benchmark::kMillisecond)->UseRealTime();
 // each time instead of copied back (Renderer::draw keeps them for an unchanged camera).
 void BM_FrameMovingCamera(benchmark::State& state) {
   std::string error;
-  auto renderer = HeadlessRenderer::create(gimbal::platform::Backend::OSMesa, error);
+  auto renderer = HeadlessRenderer::create(gimbal::backends::Backend::OSMesa, error);
   if (!renderer) {
     state.SkipWithError(error.c_str());
     return;
@@ -92,7 +92,7 @@ BENCHMARK(BM_FrameMovingCamera)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 Image benchImage() {
   std::string error;
-  auto renderer = HeadlessRenderer::create(gimbal::platform::Backend::OSMesa, error);
+  auto renderer = HeadlessRenderer::create(gimbal::backends::Backend::OSMesa, error);
   return renderer ? renderer->render(benchScene(), kWidth, kHeight, {}, &kPanels, error) : Image{};
 }
 

@@ -10,13 +10,13 @@
 
 int main(int argc, char** argv) {
   using namespace gimbal;
-  platform::Backend backend;
-  if (argc != 5 || !platform::parseBackend(argv[1], backend)) {
+  backends::Backend backend;
+  if (argc != 5 || !backends::parseBackend(argv[1], backend)) {
     std::fprintf(stderr,
                  "usage: render_peer auto|osmesa|egl OSMESA_LIBRARY EGL_LIBRARY OUT.rgba\n");
     return 2;
   }
-  platform::HeadlessLibraries libraries;
+  backends::HeadlessLibraries libraries;
   libraries.osmesa = argv[2];
   libraries.egl = argv[3];
   std::string error;

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "render/camera.hpp"
 #include "render/headless_renderer.hpp"
 #include "render/image.hpp"
@@ -47,7 +47,7 @@ class HeadlessRenderTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     std::string error;
-    osmesa = HeadlessRenderer::create(platform::Backend::OSMesa, error).release();
+    osmesa = HeadlessRenderer::create(backends::Backend::OSMesa, error).release();
     ASSERT_NE(osmesa, nullptr) << error;
   }
   static void TearDownTestSuite() {
@@ -120,7 +120,7 @@ TEST_F(HeadlessRenderTest, ReusedAcrossSizesMatchesItsFirstFrame) {
 // drawn nothing before.
 Image freshImage(const scene::Scene& scene) {
   std::string error;
-  const auto peer = HeadlessRenderer::create(platform::Backend::OSMesa, error);
+  const auto peer = HeadlessRenderer::create(backends::Backend::OSMesa, error);
   EXPECT_NE(peer, nullptr) << error;
   return peer ? peer->render(scene, kWidth, kHeight, {}, nullptr, error) : Image{};
 }
@@ -187,7 +187,7 @@ TEST_F(HeadlessRenderTest, AReplacedMeshIsDrawnWithItsOwnData) {
 
 TEST_F(HeadlessRenderTest, MixingOsMesaAndEglInOneProcessIsRefused) {
   std::string error;
-  EXPECT_EQ(HeadlessRenderer::create(platform::Backend::EGL, error), nullptr);
+  EXPECT_EQ(HeadlessRenderer::create(backends::Backend::EGL, error), nullptr);
   EXPECT_NE(error.find("already uses OSMesa"), std::string::npos) << error;
 }
 
@@ -316,7 +316,7 @@ TEST(OverlayFiles, NothingIsWrittenToTheWorkingDirectory) {
   std::filesystem::current_path(directory);
   {
     std::string error;
-    auto renderer = HeadlessRenderer::create(platform::Backend::OSMesa, error);
+    auto renderer = HeadlessRenderer::create(backends::Backend::OSMesa, error);
     ASSERT_NE(renderer, nullptr) << error;
     EXPECT_EQ(
         renderer->render(test::fullScene(), kWidth, kHeight, {}, &test::testPanels(), error).width,
@@ -332,22 +332,22 @@ TEST(OverlayFont, MissingFontIsAClearError) {
   std::string error;
   OverlayOptions options;
   options.fontPath = "/nonexistent/DejaVuSans.ttf";
-  EXPECT_EQ(HeadlessRenderer::create(platform::Backend::OSMesa, error, options), nullptr);
+  EXPECT_EQ(HeadlessRenderer::create(backends::Backend::OSMesa, error, options), nullptr);
   EXPECT_NE(error.find("/nonexistent/DejaVuSans.ttf"), std::string::npos) << error;
   EXPECT_NE(error.find("fonts-dejavu-core"), std::string::npos) << error;
 }
 
 TEST(HeadlessBackends, NamesParseBack) {
   for (auto backend :
-       {platform::Backend::Auto, platform::Backend::OSMesa, platform::Backend::EGL}) {
-    std::string lower = platform::backendName(backend);
+       {backends::Backend::Auto, backends::Backend::OSMesa, backends::Backend::EGL}) {
+    std::string lower = backends::backendName(backend);
     for (char& c : lower) c = static_cast<char>(std::tolower(c));
-    platform::Backend parsed = platform::Backend::Auto;
-    EXPECT_TRUE(platform::parseBackend(lower, parsed));
+    backends::Backend parsed = backends::Backend::Auto;
+    EXPECT_TRUE(backends::parseBackend(lower, parsed));
     EXPECT_EQ(parsed, backend);
   }
-  platform::Backend parsed;
-  EXPECT_FALSE(platform::parseBackend("vulkan", parsed));
+  backends::Backend parsed;
+  EXPECT_FALSE(backends::parseBackend("vulkan", parsed));
 }
 
 struct PeerResult {

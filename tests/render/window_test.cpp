@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 #include "render/framebuffer.hpp"
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
@@ -32,7 +32,7 @@ std::vector<std::uint8_t> headlessBytes() {
 TEST(WindowBackend, DrawsTheSamePixelsAsHeadless) {
   const std::vector<std::uint8_t> expected = headlessBytes();
   std::string error;
-  auto window = platform::createWindow(test::kWidth, test::kHeight, "render test", error);
+  auto window = backends::createWindow(test::kWidth, test::kHeight, "render test", error);
   ASSERT_NE(window, nullptr) << error;
   EXPECT_STREQ(window->name(), "GLFW");
   int width = 0, height = 0;

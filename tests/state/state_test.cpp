@@ -230,7 +230,7 @@ TEST(StateJson, AnglesOutsideTheLimitsAreRefusedByName) {
   EXPECT_EQ(errorOf(R"({"gimbal": {"angles": [-1e6, 0, 1e6]}})"), "");
 }
 
-// The property the window relies on (app/window/app.cpp, keepValid): every state that
+// The property the window relies on (app/window/window_app.cpp, keepValid): every state that
 // passes labs::validateState writes a file that reads back as the same state, bit for bit.
 TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
   std::mt19937_64 random(13);

@@ -9,7 +9,7 @@
 #include "labs/interpolate/interpolate_state.hpp"
 #include "state/json_fields.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 namespace {
 
@@ -46,7 +46,7 @@ scene::Scene InterpolateView::scene(const scene::Camera& camera) const {
 }
 
 void InterpolateView::drawReadout(const ui::PanelStyle& style) const {
-  interpolation::drawReadout(model_, style, hidden_);
+  interpolate::drawReadout(model_, style, hidden_);
 }
 
 const InterpolateModel& InterpolateView::of(const LabView& view) {
@@ -108,11 +108,11 @@ std::unique_ptr<LabView> InterpolateLab::view(const AppState& state) const {
 }
 
 void InterpolateLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  interpolation::drawControls(state.section<InterpolateState>(), widgets);
+  interpolate::drawControls(state.section<InterpolateState>(), widgets);
 }
 
 scene::Camera InterpolateLab::autoCamera(const AppState&, float aspect) const {
-  return interpolation::autoCamera(aspect);
+  return interpolate::autoCamera(aspect);
 }
 
 std::vector<CameraPreset> InterpolateLab::cameraPresets() const { return autoSideTopPresets(); }
@@ -144,4 +144,4 @@ std::vector<LabKey> InterpolateLab::keys() {
   return keys;
 }
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -10,7 +10,7 @@
 #include "labs/lab.hpp"
 #include "labs/timed_lab.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 class InterpolateView : public LabView {
  public:
@@ -65,4 +65,4 @@ class InterpolateLab : public TimedLab<InterpolateState> {
   LastRun<InterpolationRun> run_;
 };
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

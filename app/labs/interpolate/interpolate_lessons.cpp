@@ -5,7 +5,7 @@
 #include "labs/interpolate/interpolate_state.hpp"
 #include "labs/state_file.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 namespace {
 
@@ -86,4 +86,4 @@ std::vector<LessonStep> InterpolateLab::lessonSteps() {
   };
 }
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -7,7 +7,7 @@
 #include "ui/plot.hpp"
 #include "ui/sequence_picker.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 using namespace gimbal::ui;
 
@@ -120,4 +120,4 @@ void drawControls(InterpolateState& s, Widgets& widgets) {
   widgets.number("t", "time", s.time, 0.0, s.duration, "%.2f s");
 }
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -7,7 +7,7 @@
 #include "labs/lab.hpp"
 #include "ui/widgets.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 // The readouts a lesson can hide until its answer is revealed.
 inline constexpr Readouts kTurns = 1u << 0;  // how far each path turns: lengths, to go
@@ -18,4 +18,4 @@ void drawControls(InterpolateState& state, ui::Widgets& widgets);
 // The colour of a path as the panels draw it.
 ImVec4 panelColor(Interpolation method);
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -4,7 +4,7 @@
 
 #include "labs/interpolate/interpolate_state.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 namespace {
 
@@ -53,7 +53,7 @@ InterpolationRun::InterpolationRun(const InterpolateState& state)
     p.method = method;
     for (int i = 0; i <= kSamples; ++i) {
       const double s = static_cast<double>(i) / kSamples;
-      p.q.push_back(interpolate(method, ends_, s));
+      p.q.push_back(gimbal::interpolate(method, ends_, s));
       p.speedDeg.push_back(rad2deg(angularSpeed(method, ends_, s)) / duration_);
       p.toGoDeg.push_back(rad2deg(angleBetween(p.q.back(), b)));
     }
@@ -76,10 +76,10 @@ InterpolateModel modelOf(const InterpolateState& state,
   m.state = state;
   m.s = std::clamp(state.time / state.duration, 0.0, 1.0);
   for (Interpolation method : kInterpolations) {
-    m.now[static_cast<std::size_t>(method)] = interpolate(method, run->ends(), m.s);
+    m.now[static_cast<std::size_t>(method)] = gimbal::interpolate(method, run->ends(), m.s);
   }
   m.run = std::move(run);
   return m;
 }
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

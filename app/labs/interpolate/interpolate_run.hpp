@@ -11,7 +11,7 @@
 #include "core/interpolation.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 inline constexpr double kMinDuration = 0.5, kMaxDuration = 60.0;  // s
 // The ends' angles are typed, not wrapped: up to two turns either way (α + 360° is the same
@@ -81,4 +81,4 @@ struct InterpolateModel {
 InterpolateModel modelOf(const InterpolateState& state,
                          std::shared_ptr<const InterpolationRun> run);
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

@@ -7,7 +7,7 @@
 #include "scene/framing.hpp"
 #include "scene/spacecraft.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 using namespace gimbal::scene;
 
@@ -152,4 +152,4 @@ Scene buildScene(const InterpolateModel& m, const Camera& camera) {
   return scene;
 }
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

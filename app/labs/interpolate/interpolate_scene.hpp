@@ -7,7 +7,7 @@
 #include "labs/interpolate/interpolate_run.hpp"
 #include "scene/scene.hpp"
 
-namespace gimbal::labs::interpolation {
+namespace gimbal::labs::interpolate {
 
 // Tags of the trails ("nose-slerp", "panel-euler", ...) and of slerp's axis.
 std::string trailTag(const char* point, Interpolation method);
@@ -24,4 +24,4 @@ scene::Scene buildScene(const InterpolateModel& model, const scene::Camera& came
 // A 3/4 view of the trails' sphere from above, framed for a viewport of `aspect`.
 scene::Camera autoCamera(float aspect);
 
-}  // namespace gimbal::labs::interpolation
+}  // namespace gimbal::labs::interpolate

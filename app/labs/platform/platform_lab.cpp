@@ -9,7 +9,7 @@
 #include "labs/platform/platform_state.hpp"
 #include "state/json_fields.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 namespace {
 
@@ -28,7 +28,7 @@ scene::Scene PlatformLabView::scene(const scene::Camera& camera) const {
 }
 
 void PlatformLabView::drawReadout(const ui::PanelStyle& style) const {
-  inertial::drawReadout(model_, style);
+  platform::drawReadout(model_, style);
 }
 
 const PlatformModel& PlatformLabView::of(const LabView& view) {
@@ -96,11 +96,11 @@ std::unique_ptr<LabView> PlatformLab::view(const AppState& state) const {
 }
 
 void PlatformLab::drawControls(AppState& state, ui::Widgets& widgets) const {
-  inertial::drawControls(state.section<PlatformState>(), widgets);
+  platform::drawControls(state.section<PlatformState>(), widgets);
 }
 
 scene::Camera PlatformLab::autoCamera(const AppState&, float aspect) const {
-  return inertial::autoCamera(aspect);
+  return platform::autoCamera(aspect);
 }
 
 std::vector<CameraPreset> PlatformLab::cameraPresets() const { return autoSideTopPresets(); }
@@ -136,4 +136,4 @@ std::vector<LabKey> PlatformLab::keys() {
   return keys;
 }
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

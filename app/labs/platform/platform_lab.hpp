@@ -11,7 +11,7 @@
 #include "labs/platform/platform_run.hpp"
 #include "labs/timed_lab.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 class PlatformLabView : public LabView {
  public:
@@ -61,4 +61,4 @@ class PlatformLab : public TimedLab<PlatformState> {
   LastRun<PlatformRun> run_;
 };
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

@@ -7,7 +7,7 @@
 #include "labs/platform/platform_state.hpp"
 #include "labs/state_file.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::vector<LessonStep> PlatformLab::lessonSteps() {
   };
 }
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

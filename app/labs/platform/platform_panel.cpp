@@ -7,7 +7,7 @@
 #include "labs/platform/platform_state.hpp"
 #include "ui/plot.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 using namespace gimbal::ui;
 
@@ -169,4 +169,4 @@ void drawControls(PlatformState& s, Widgets& widgets) {
   widgets.number("t", "time", s.time, 0.0, s.duration, "%.2f s");
 }
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

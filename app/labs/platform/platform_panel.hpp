@@ -7,9 +7,9 @@
 #include "labs/platform/platform_run.hpp"
 #include "ui/widgets.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 void drawReadout(const PlatformModel& model, const ui::PanelStyle& style);
 void drawControls(PlatformState& state, ui::Widgets& widgets);
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

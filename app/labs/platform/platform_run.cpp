@@ -6,7 +6,7 @@
 
 #include "labs/platform/platform_state.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 namespace {
 
@@ -73,4 +73,4 @@ std::size_t PlatformRun::indexAt(double t) const {
       std::clamp(stepCount(kStep, t), 0.0, static_cast<double>(samples_.size() - 1)));
 }
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

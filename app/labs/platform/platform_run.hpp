@@ -11,7 +11,7 @@
 #include "core/platform.hpp"
 #include "labs/platform/platform_state.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 inline constexpr double kStep = 0.01;  // s
 inline constexpr double kMinDuration = 1.0, kMaxDuration = 120.0;
@@ -60,4 +60,4 @@ struct PlatformModel {
   const PlatformSample& now() const { return run->sample(index); }
 };
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

@@ -8,7 +8,7 @@
 #include "scene/models.hpp"
 #include "scene/spacecraft.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 using namespace gimbal::scene;
 
@@ -166,4 +166,4 @@ Scene buildScene(const PlatformModel& m, const Camera& camera) {
   return scene;
 }
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

@@ -8,7 +8,7 @@
 #include "labs/platform/platform_run.hpp"
 #include "scene/scene.hpp"
 
-namespace gimbal::labs::inertial {
+namespace gimbal::labs::platform {
 
 inline constexpr const char* kTagAxle = "axle";  // one per gimbal joint, outermost first
 inline constexpr const char* kTagCluster = "cluster-axes";
@@ -23,4 +23,4 @@ scene::Scene buildScene(const PlatformModel& model, const scene::Camera& camera)
 // A 3/4 view of the platform inside the vehicle, framed for a viewport of `aspect`.
 scene::Camera autoCamera(float aspect);
 
-}  // namespace gimbal::labs::inertial
+}  // namespace gimbal::labs::platform

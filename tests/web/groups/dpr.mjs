@@ -1,5 +1,5 @@
 // A screen of two device pixels per CSS pixel (a phone, a laptop's Retina screen): the
-// canvas has the screen's pixels, not the page's (app/platform/web_context.cpp), and the
+// canvas has the screen's pixels, not the page's (app/backends/web_context.cpp), and the
 // panel's text is rasterised at that resolution, so its widgets are twice as many pixels
 // tall. A resize of the page resizes the canvas, and the app draws on.
 import {openPage, pageWidgets, settle} from "../browser.mjs";

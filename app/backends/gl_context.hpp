@@ -10,7 +10,7 @@
 
 struct GLFWwindow;
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 enum class Backend { Auto, OSMesa, EGL };
 
@@ -73,4 +73,4 @@ std::unique_ptr<GlContext> createHeadless(Backend backend, std::string& error,
 std::unique_ptr<WindowContext> createWindow(int width, int height, const std::string& title,
                                             std::string& error);
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

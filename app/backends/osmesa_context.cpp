@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "platform/backends.hpp"
+#include "backends/backends.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 namespace {
 
@@ -83,4 +83,4 @@ std::unique_ptr<GlContext> createOsMesaContext(const std::string& library, std::
   return std::make_unique<OsMesaContext>(context, makeCurrent, getProc, destroy);
 }
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

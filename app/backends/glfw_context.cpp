@@ -1,9 +1,9 @@
 // The GLFW window backend. GLFW opens libGL itself, so nothing here links libGL.
 #include <GLFW/glfw3.h>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 namespace {
 
@@ -69,4 +69,4 @@ std::unique_ptr<WindowContext> createWindow(int width, int height, const std::st
   return context;
 }
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

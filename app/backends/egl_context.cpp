@@ -8,9 +8,9 @@
 #include <cstring>
 #include <type_traits>
 
-#include "platform/backends.hpp"
+#include "backends/backends.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 namespace {
 
@@ -128,4 +128,4 @@ std::unique_ptr<GlContext> createEglContext(const std::string& library, std::str
   return std::make_unique<EglContext>(api, display, context);
 }
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

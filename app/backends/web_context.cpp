@@ -7,9 +7,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 namespace {
 
@@ -110,4 +110,4 @@ std::unique_ptr<WindowContext> createWindow(int, int, const std::string& title,
   return context;
 }
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

@@ -1,10 +1,10 @@
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 
 #include <glad/gl.h>
 
-#include "platform/backends.hpp"
+#include "backends/backends.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 namespace {
 
@@ -98,4 +98,4 @@ std::unique_ptr<GlContext> createHeadless(Backend backend, std::string& error,
   return context;
 }
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends

@@ -4,12 +4,12 @@
 #include <memory>
 #include <string>
 
-#include "platform/gl_context.hpp"
+#include "backends/gl_context.hpp"
 
-namespace gimbal::platform {
+namespace gimbal::backends {
 
 // Each returns null and sets `error` to one line saying why when the backend fails.
 std::unique_ptr<GlContext> createOsMesaContext(const std::string& library, std::string& error);
 std::unique_ptr<GlContext> createEglContext(const std::string& library, std::string& error);
 
-}  // namespace gimbal::platform
+}  // namespace gimbal::backends
