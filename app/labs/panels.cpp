@@ -118,9 +118,9 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
 }
 
 void drawPanels(const FrameLayout& layout, const AppState& state, const LabView& view,
-                ImFont* bigFont) {
+                ImFont* bigFont, const Labs& labs) {
   AppState copy = state;
-  drawSidebar(layout, copy, registry(), view, bigFont);
+  drawSidebar(layout, copy, labs, view, bigFont);
 }
 
 }  // namespace gimbal::labs

@@ -50,7 +50,7 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
 // The same sidebar for a state that cannot change (snapshots): drawn on a copy, so a
 // snapshot shows exactly what the window shows for that state.
 void drawPanels(const FrameLayout& layout, const AppState& state, const LabView& view,
-                ImFont* bigFont = nullptr);
+                ImFont* bigFont = nullptr, const Labs& labs = registry());
 
 // The command of a camera view's button and key.
 ui::Command cameraCommand(CameraView view);

@@ -22,6 +22,10 @@ Labs::Labs() {
   labs_.push_back(std::make_unique<platform::PlatformLab>());
 }
 
+Labs::Labs(std::vector<std::unique_ptr<Lab>> more) : Labs() {
+  for (auto& lab : more) labs_.push_back(std::move(lab));
+}
+
 Lab& Labs::of(std::string_view name) {
   if (name.empty()) return *labs_.front();
   const auto at = std::find_if(labs_.begin(), labs_.end(),

@@ -14,7 +14,11 @@ namespace gimbal::labs {
 
 class Labs {
  public:
+  // The labs of registry.cpp.
   Labs();
+  // Those, and then `more` in the order given: labs from outside app/labs/, as
+  // tests/labs/new_lab_test.cpp registers one.
+  explicit Labs(std::vector<std::unique_ptr<Lab>> more);
 
   const std::vector<std::unique_ptr<Lab>>& all() const { return labs_; }
   // By a state's `lab`: the lab of that name, the first lab for an empty name. The name

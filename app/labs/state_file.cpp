@@ -41,17 +41,16 @@ void readCamera(const Json& c, AppState& s) {
 
 const char* labName(const std::string& lab) { return registry().of(lab).name(); }
 
-void validateState(const AppState& s) {
-  for (const auto& lab : registry().all()) lab->validate(s);
+void validateState(const AppState& s, const Labs& labs) {
+  for (const auto& lab : labs.all()) lab->validate(s);
   if (s.camera) {
     checkCamera(s.camera->eye.cast<double>(), s.camera->target.cast<double>(),
                 s.camera->up.cast<double>(), s.camera->fovYDegrees);
   }
 }
 
-AppState stateFromJson(const std::string& text, const AppState& base) {
+AppState stateFromJson(const std::string& text, const AppState& base, const Labs& labs) {
   const Json doc = json_fields::parse(text);
-  const Labs& labs = registry();
   std::vector<std::string> keys = {"scene"};
   for (const auto& lab : labs.all()) keys.push_back(lab->name());
   keys.insert(keys.end(), {"camera", "panels"});
@@ -75,7 +74,7 @@ AppState stateFromJson(const std::string& text, const AppState& base) {
   } catch (const Json::exception& e) {
     throw StateError(messageOf(e));
   }
-  validateState(s);
+  validateState(s, labs);
   return s;
 }
 
@@ -93,10 +92,10 @@ AppState loadStateFile(const std::string& path, const AppState& base) {
   }
 }
 
-std::string stateToJson(const AppState& s, int indent) {
+std::string stateToJson(const AppState& s, int indent, const Labs& labs) {
   nlohmann::ordered_json doc;
-  doc["scene"] = labName(s.lab);
-  for (const auto& lab : registry().all()) doc[lab->name()] = lab->writeSection(s);
+  doc["scene"] = labs.of(s.lab).name();
+  for (const auto& lab : labs.all()) doc[lab->name()] = lab->writeSection(s);
   if (s.camera) {
     doc["camera"] = {{"eye", toArray(s.camera->eye)},
                      {"target", toArray(s.camera->target)},

@@ -55,8 +55,11 @@ Repaired<EulerParams> readQuaternion(const Eigen::Vector4d& e, const RepairPolic
 // A turn by `angle` radians about `axis`, which may have any finite nonzero length.
 EulerParams readAxisAngle(const Eigen::Vector3d& axis, double angle);
 
-// An angle in degrees as radians, reduced modulo 360° first, which is exact: 2¹⁰⁰ degrees
-// is the 16° it is, not the rounding error of 2¹⁰⁰·π/180.
+// An angle of a rotation in degrees as radians, reduced modulo 360° first, which is exact:
+// 2¹⁰⁰ degrees is the 16° it is, not the rounding error of 2¹⁰⁰·π/180. For what only a
+// rotation reads (convert's input). Angles that are a state are converted as they are
+// (deg2rad): simulate's Euler path from 0° to 360° turns once, and a run started 350° about z
+// starts from the other quaternion of the pair than one started at −10°.
 double degreesToRadians(double degrees);
 
 }  // namespace gimbal::rotation_input

@@ -1,6 +1,12 @@
+# A lab from the test directory, added as docs/architecture.md says (throwaway/).
+add_library(gimbal_throwaway_lab STATIC throwaway/throwaway_lab.cpp)
+target_include_directories(gimbal_throwaway_lab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gimbal_throwaway_lab PUBLIC gimbal_labs)
+
 # The labs through their interface and registry, the try-to-aim model, the gimbal's model,
-# and the rates and attitude-control labs' runs, state and scene; no GL.
+# the labs' runs, state and scenes, and a new lab added from outside app/labs/; no GL.
 gimbal_gtest(labs_tests cpu
   SOURCES labs_test.cpp aim_exercise_test.cpp gimbal_model_test.cpp rates_lab_test.cpp
           control_lab_test.cpp lessons_test.cpp interpolate_lab_test.cpp platform_lab_test.cpp
-  LIBS gimbal_labs)
+          new_lab_test.cpp
+  LIBS gimbal_labs gimbal_throwaway_lab)

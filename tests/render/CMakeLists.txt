@@ -2,12 +2,14 @@
 add_executable(render_peer render_peer.cpp)
 target_link_libraries(render_peer PRIVATE gimbal_render)
 
-gimbal_gtest(render_test gl SOURCES render_test.cpp LIBS gimbal_render)
+gimbal_gtest(render_test gl SOURCES render_test.cpp backends_test.cpp png_test.cpp
+  LIBS gimbal_render)
 target_compile_definitions(render_test PRIVATE RENDER_PEER="$<TARGET_FILE:render_peer>")
 add_dependencies(render_test render_peer)
 
-# Every registered lab rendered headlessly, panels and all.
-gimbal_gtest(labs_render_test gl SOURCES labs_render_test.cpp LIBS gimbal_render gimbal_labs)
+# Every registered lab rendered headlessly, panels and all, and a lab from the test directory.
+gimbal_gtest(labs_render_test gl SOURCES labs_render_test.cpp
+  LIBS gimbal_frame gimbal_render gimbal_labs gimbal_throwaway_lab)
 
 # Not a test: costs of a 1280×720 frame and of PNG encoding, run by hand.
 if(GIMBAL_BENCHMARKS)
@@ -23,6 +25,6 @@ if(NOT GIMBAL_SANITIZE)
   target_compile_definitions(render_window_test PRIVATE RENDER_PEER="$<TARGET_FILE:render_peer>")
   add_dependencies(render_window_test render_peer)
   add_test(NAME render_window_test
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_window_test>)
+           COMMAND ${XVFB_RUN} -n 96 -s "-screen 0 1280x720x24" $<TARGET_FILE:render_window_test>)
   set_tests_properties(render_window_test PROPERTIES LABELS x11)
 endif()

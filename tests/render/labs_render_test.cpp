@@ -1,27 +1,41 @@
-// Every registered lab rendered headlessly (OSMesa or EGL, llvmpipe) through the path
-// `snapshot` uses: its view's scene and the panels drawn from that same view.
+// Every registered lab rendered headlessly (OSMesa or EGL, llvmpipe) through the frame
+// composer `snapshot` and the window use, and a lab added from the test directory
+// (tests/labs/throwaway/) the same way.
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <set>
 
+#include "frame/frame_composer.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
 #include "render/headless_renderer.hpp"
+#include "throwaway/throwaway_lab.hpp"
 
 namespace gimbal::labs {
 namespace {
 
-render::Image renderLab(render::HeadlessRenderer& renderer, const AppState& state) {
-  const Lab& lab = registry().of(state.lab);
-  const std::unique_ptr<LabView> view = lab.view(state);
-  const FrameLayout layout = frameLayout(320, 180, 1.0f, true, false);
-  const std::function<void()> panels = [&] {
-    drawPanels(layout, state, *view, render::Overlay::bigFont());
+constexpr int kWidth = 320, kHeight = 180;
+
+render::Image renderLab(render::HeadlessRenderer& renderer, const AppState& state,
+                        const Labs& labs = registry()) {
+  frame::FrameSpec spec;
+  spec.width = kWidth;
+  spec.height = kHeight;
+  spec.uiUnit = 1.0f;
+  spec.settle = true;
+  frame::FrameHooks hooks;
+  hooks.panels = [&](const FrameLayout& layout, AppState& shown, const LabView& view) {
+    drawPanels(layout, shown, view, render::Overlay::bigFont(), labs);
+    return false;
   };
+  AppState shown = state;
   std::string error;
-  render::Image image = renderer.render(view->scene(lab.cameraFor(state, layout.scene.aspect())),
-                                        320, 180, layout.scene, &panels, error);
+  render::Image image = renderer.renderFrame(
+      kWidth, kHeight,
+      [&](render::Renderer& r, render::Overlay& o, render::Framebuffer& target) {
+        frame::composeFrame(shown, labs, spec, hooks, r, o, target);
+      },
+      error);
   EXPECT_EQ(error, "");
   return image;
 }
@@ -34,16 +48,25 @@ std::size_t distinctColours(const render::Image& image) {
   return colours.size();
 }
 
-TEST(EveryLab, RendersItsSceneAndPanelsHeadless) {
-  std::string error;
-  const auto renderer = render::HeadlessRenderer::create(backends::Backend::Auto, error);
-  ASSERT_NE(renderer, nullptr) << error;
+class EveryLab : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string error;
+    renderer = render::HeadlessRenderer::create(backends::Backend::Auto, error).release();
+    ASSERT_NE(renderer, nullptr) << error;
+  }
+  static void TearDownTestSuite() { delete renderer; }
+  static render::HeadlessRenderer* renderer;
+};
+render::HeadlessRenderer* EveryLab::renderer = nullptr;
+
+TEST_F(EveryLab, RendersItsSceneAndPanelsHeadless) {
   std::vector<render::Image> images;
   for (const auto& lab : registry().all()) {
     AppState s;
     s.lab = lab->name();
     images.push_back(renderLab(*renderer, s));
-    ASSERT_EQ(images.back().width, 320) << lab->name();
+    ASSERT_EQ(images.back().width, kWidth) << lab->name();
     // A picture, not a cleared framebuffer: sky, models, lines and text.
     EXPECT_GT(distinctColours(images.back()), 200u) << lab->name();
   }
@@ -52,6 +75,34 @@ TEST(EveryLab, RendersItsSceneAndPanelsHeadless) {
       EXPECT_NE(images[i].rgba, images[j].rgba) << i << " " << j;
     }
   }
+}
+
+// The scene's part of the image (right of the sidebar) differs in this many pixels.
+int sceneDifference(const render::Image& a, const render::Image& b) {
+  const FrameLayout layout = frameLayout(kWidth, kHeight, 1.0f, true, false);
+  int differing = 0;
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = layout.scene.x; x < layout.scene.x + layout.scene.width; ++x) {
+      const std::size_t i = 4 * (static_cast<std::size_t>(y) * kWidth + x);
+      differing += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] ||
+                   a.rgba[i + 2] != b.rgba[i + 2];
+    }
+  }
+  return differing;
+}
+
+TEST_F(EveryLab, ANewLabFromTheTestDirectoryRendersAndItsAngleMovesThePicture) {
+  const auto labs = throwaway::labsWithThrowaway();
+  AppState s;
+  s.lab = "throwaway";
+  const render::Image at10 = renderLab(*renderer, s, *labs);
+  s.section<throwaway::ThrowawayState>().angleDeg = 60.0;
+  const render::Image at60 = renderLab(*renderer, s, *labs);
+  const render::Image again = renderLab(*renderer, s, *labs);
+  ASSERT_EQ(at10.width, kWidth);
+  EXPECT_GT(distinctColours(at10), 50u);  // the sky, the bar, the panels' text
+  EXPECT_GT(sceneDifference(at10, at60), 200) << "the bar did not turn";
+  EXPECT_EQ(at60.rgba, again.rgba);
 }
 
 }  // namespace
