@@ -7,10 +7,12 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "core/euler.hpp"
 #include "run_command.hpp"
 
 namespace gimbal::test {
