@@ -110,11 +110,12 @@ sanitize: deps $(ASAN_DIR)/CMakeCache.txt
 	  --screenshot window-smoke/window.png
 
 # The libFuzzer targets of tests/fuzz (linked with -fsanitize=fuzzer against the sanitized
-# libraries above), each run for FUZZ_SECONDS on its committed seed corpus plus what earlier
-# runs here found ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
+# libraries above), each run for FUZZ_SECONDS on its committed seed corpus (fuzz_labs reads
+# state files and starts from fuzz_state's) plus what earlier runs here found
+# ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
 # leak or a timeout fails; the input that did it is written to $(ASAN_DIR)/fuzz/findings/.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := convert state layout core
+FUZZ_TARGETS := convert state labs layout core
 FUZZ_OUT := $(ASAN_DIR)/fuzz
 fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers
@@ -122,10 +123,11 @@ fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 	@for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_OUT)/corpus/$$t; \
 	  log=$(FUZZ_OUT)/logs/$$t.log; \
+	  seeds=tests/fuzz/corpus/$$t; if [ $$t = labs ]; then seeds=tests/fuzz/corpus/state; fi; \
 	  if UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(ASAN_DIR)/tests/fuzz/fuzz_$$t \
 	      -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	      -artifact_prefix=$(FUZZ_OUT)/findings/$$t- \
-	      $(FUZZ_OUT)/corpus/$$t tests/fuzz/corpus/$$t > $$log 2>&1; then \
+	      $(FUZZ_OUT)/corpus/$$t $$seeds > $$log 2>&1; then \
 	    echo "make fuzz: fuzz_$$t: $$(grep -o 'number_of_executed_units: [0-9]*' $$log) in $(FUZZ_SECONDS) s, no finding"; \
 	  else \
 	    tail -n 40 $$log; echo "make fuzz: fuzz_$$t found something: $(FUZZ_OUT)/findings/, $$log"; exit 1; \

@@ -67,6 +67,7 @@ endif()
 add_library(gimbal_cli STATIC
   cli/convert.cpp
   cli/numbers.cpp
+  cli/output.cpp
   cli/simulate/control.cpp
   cli/simulate/inputs.cpp
   cli/simulate/interpolate.cpp
@@ -80,7 +81,7 @@ add_library(gimbal_cli STATIC
 gimbal_room(gimbal_cli cli)
 target_link_libraries(gimbal_cli
   PUBLIC CLI11::CLI11
-  PRIVATE gimbal_core gimbal_frame gimbal_labs gimbal_render gimbal_rotation_input gimbal_state
+  PRIVATE gimbal_core gimbal_files gimbal_frame gimbal_labs gimbal_render gimbal_rotation_input gimbal_state
           gimbal_text gimbal_window nlohmann_json::nlohmann_json)
 add_executable(gimbal-lab main.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_cli gimbal_text)

@@ -9,6 +9,7 @@
 
 #include "cli/convert.hpp"
 #include "cli/errors.hpp"
+#include "cli/output.hpp"
 #include "cli/simulate.hpp"
 #include "cli/snapshot.hpp"
 #include "cli/window_command.hpp"
@@ -44,6 +45,7 @@ void restartWithHugePages(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gimbal::cli::guardStandardStreams();
   restartWithHugePages(argc, argv);
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
   };
   try {
     app.parse(static_cast<int>(args.size()), args.data());
+    gimbal::cli::flushOutput();
   } catch (const CLI::ParseError& e) {
     // --help arrives as a "parse error" with exit code 0; CLI11 prints the right page.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);

@@ -61,6 +61,29 @@ AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
   return next;
 }
 
+double fastestClosedLoopRate(const RigidBody& body, const AttitudeController& c,
+                             const AttitudeState& start) {
+  const Eigen::Vector3d I = body.inertia.diagonal();
+  const Eigen::Vector3d D = c.Kd.diagonal();
+  double fastest = std::sqrt(2.0 * lyapunov(body, c, start) / I.minCoeff());
+  for (int i = 0; i < 3; ++i) {
+    // The larger root's magnitude of I λ² + D λ − k/2 = 0 bounds that of I λ² + D λ + k/2.
+    fastest = std::max(fastest, (D[i] + std::sqrt(D[i] * D[i] + 2.0 * c.k * I[i])) / (2.0 * I[i]));
+  }
+  return fastest;
+}
+
+double longestStableStep(const RigidBody& body, const AttitudeController& c,
+                         const AttitudeState& start) {
+  return kRk4StableProduct / fastestClosedLoopRate(body, c, start);
+}
+
+bool SimulationSample::finite() const {
+  return std::isfinite(t) && state.q.toVector().allFinite() && state.omega.allFinite() &&
+         std::isfinite(V) && qe.toVector().allFinite() && torque.allFinite() &&
+         std::isfinite(Vdot) && std::isfinite(angleTurned);
+}
+
 AttitudeSimulation::AttitudeSimulation(const RigidBody& body, const AttitudeController& c,
                                        const AttitudeState& initial, double h)
     : body_(body), controller_(c), h_(h), current_(sampleOf(initial, 0.0, 0.0)) {}

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/kinematics.hpp"
 #include "core/quaternion.hpp"
 
 namespace gimbal {
@@ -43,6 +44,16 @@ double lyapunovRate(const AttitudeController& c, const AttitudeState& s);
 AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
                            const AttitudeState& s, double h);
 
+// The fastest rate, 1/s, of the closed loop from `start` (diagonal I and K_d, as the app
+// builds them): the larger of (1) per axis the faster root of I_i λ² + D_i λ ∓ k/2 = 0, the
+// loop linearised at the goal (+, where ε_e ≈ θ/2) and at the point the plain law leaves (−),
+// and (2) the largest body rate the run can reach, √(2V(0)/I_min), as V never rises.
+double fastestClosedLoopRate(const RigidBody& body, const AttitudeController& c,
+                             const AttitudeState& start);
+// kRk4StableProduct / fastestClosedLoopRate: the longest step whose run stays stable.
+double longestStableStep(const RigidBody& body, const AttitudeController& c,
+                         const AttitudeState& start);
+
 struct SimulationSample {
   double t;
   AttitudeState state;
@@ -51,6 +62,9 @@ struct SimulationSample {
   Eigen::Vector3d torque;  // u
   double Vdot;             // −ωᵀK_dω
   double angleTurned;      // ∫|ω| dt from the start, radians (trapezoidal rule)
+
+  // Whether every number above is finite: false once an unstable step has overflowed.
+  bool finite() const;
 };
 
 // Steps the closed loop by h (stepAttitude) and keeps the current sample, for callers that

@@ -1,5 +1,6 @@
 #include "core/interpolation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gimbal {
@@ -33,6 +34,27 @@ double nlerpSpeed(const InterpolationEnds& ends, double s) {
   return 2 * (pDot - unit * unit.dot(pDot)).norm() / length;
 }
 
+// The rotation angle between unit quaternions u and v along the great circle through them:
+// twice their angle on the sphere, 2·2·atan2(|u − v|, |u + v|), accurate near 0 and 2π.
+double arcTurn(const Eigen::Vector4d& u, const Eigen::Vector4d& v) {
+  return 4 * std::atan2((u - v).norm(), (u + v).norm());
+}
+
+// The s ∈ [0, 1] where the chord comes nearest the zero quaternion.
+double nearestToZero(const QuaternionEnds& q) {
+  const Eigen::Vector4d d = q.b.toVector() - q.a.toVector();
+  const double dd = d.squaredNorm();
+  return dd == 0.0 ? 0.0 : std::clamp(-q.a.toVector().dot(d) / dd, 0.0, 1.0);
+}
+
+double eulerLength(const InterpolationEnds& ends, double s0, double s1, int intervals) {
+  const int n = intervals + intervals % 2;
+  const double h = (s1 - s0) / n;
+  double sum = eulerSpeed(ends, s0) + eulerSpeed(ends, s1);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * eulerSpeed(ends, s0 + i * h);
+  return sum * h / 3;
+}
+
 }  // namespace
 
 std::string_view toString(Interpolation method) {
@@ -57,6 +79,11 @@ Turn turnBetween(const EulerParams& a, const EulerParams& b) {
   return {d.eps / s, 2 * std::atan2(s, d.eta)};
 }
 
+bool isDefined(Interpolation method, const InterpolationEnds& ends, double s) {
+  return method != Interpolation::Nlerp ||
+         chord(quaternionEnds(ends), s).norm() >= kNlerpUndefinedBelow;
+}
+
 EulerParams interpolate(Interpolation method, const InterpolationEnds& ends, double s) {
   switch (method) {
     case Interpolation::EulerLinear:
@@ -66,13 +93,16 @@ EulerParams interpolate(Interpolation method, const InterpolationEnds& ends, dou
       const Turn turn = turnBetween(q.a, q.b);
       return q.a * EulerParams::fromAxisAngle(turn.axis, s * turn.angle);
     }
-    case Interpolation::Nlerp:
-      return EulerParams::fromVector(chord(quaternionEnds(ends), s).normalized());
+    case Interpolation::Nlerp: {
+      const QuaternionEnds q = quaternionEnds(ends);
+      if (!isDefined(method, ends, s)) return q.a;
+      return EulerParams::fromVector(chord(q, s).normalized());
+    }
   }
   return EulerParams::identity();  // not reached: every method has a case
 }
 
-double angularSpeed(Interpolation method, const InterpolationEnds& ends, double s) {
+std::optional<double> angularSpeed(Interpolation method, const InterpolationEnds& ends, double s) {
   switch (method) {
     case Interpolation::EulerLinear:
       return eulerSpeed(ends, s);
@@ -81,18 +111,29 @@ double angularSpeed(Interpolation method, const InterpolationEnds& ends, double 
       return turnBetween(q.a, q.b).angle;
     }
     case Interpolation::Nlerp:
+      if (!isDefined(method, ends, s)) return std::nullopt;
       return nlerpSpeed(ends, s);
   }
   return 0.0;  // not reached
 }
 
-double pathLength(Interpolation method, const InterpolationEnds& ends, double s0, double s1,
-                  int intervals) {
-  const int n = intervals + intervals % 2;
-  const double h = (s1 - s0) / n;
-  double sum = angularSpeed(method, ends, s0) + angularSpeed(method, ends, s1);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * angularSpeed(method, ends, s0 + i * h);
-  return sum * h / 3;
+std::optional<double> pathLength(Interpolation method, const InterpolationEnds& ends, double s0,
+                                 double s1, int intervals) {
+  switch (method) {
+    case Interpolation::EulerLinear:
+      return eulerLength(ends, s0, s1, intervals);
+    case Interpolation::Slerp: {
+      const QuaternionEnds q = quaternionEnds(ends);
+      return (s1 - s0) * turnBetween(q.a, q.b).angle;
+    }
+    case Interpolation::Nlerp: {
+      const QuaternionEnds q = quaternionEnds(ends);
+      const double nearest = std::clamp(nearestToZero(q), s0, s1);
+      if (!isDefined(method, ends, nearest)) return std::nullopt;
+      return arcTurn(chord(q, s0).normalized(), chord(q, s1).normalized());
+    }
+  }
+  return 0.0;  // not reached
 }
 
 double angleBetween(const EulerParams& a, const EulerParams& b) {

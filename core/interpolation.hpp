@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 
 #include "core/euler.hpp"
@@ -42,18 +43,31 @@ struct Turn {
 };
 Turn turnBetween(const EulerParams& a, const EulerParams& b);
 
-// The attitude at s ∈ [0, 1].
+// nlerp normalises the straight line p(s) between the quaternions, so it is undefined where
+// that line passes through the zero quaternion: only from q_A to q_B = −q_A (the long way
+// from an attitude to itself), at s = ½. Closer to zero than this, |p| is rounding, not a
+// direction (docs/math.md §6).
+inline constexpr double kNlerpUndefinedBelow = 1e-9;
+// Whether nlerp is defined at s: |p(s)| ≥ kNlerpUndefinedBelow. Every method but nlerp is
+// defined everywhere.
+bool isDefined(Interpolation method, const InterpolationEnds& ends, double s);
+
+// The attitude at s ∈ [0, 1]. Where nlerp is undefined, its attitude on both sides: q_A's
+// (q_B is q_A's attitude there, within rounding).
 EulerParams interpolate(Interpolation method, const InterpolationEnds& ends, double s);
 
 // |ω| at s, radians per unit of s, from each path's exact derivative: the gimbal axes times
 // the constant Euler-angle rates, the turn's angle for slerp, and for nlerp q = p/|p| with
-// p the straight line, |ω| = 2|q̇|.
-double angularSpeed(Interpolation method, const InterpolationEnds& ends, double s);
+// p the straight line, |ω| = 2|q̇|. None where the path is undefined (isDefined).
+std::optional<double> angularSpeed(Interpolation method, const InterpolationEnds& ends, double s);
 
-// The angle turned along the path from s0 to s1, ∫|ω| ds, radians (composite Simpson over
-// `intervals`, rounded up to an even number).
-double pathLength(Interpolation method, const InterpolationEnds& ends, double s0 = 0.0,
-                  double s1 = 1.0, int intervals = 1024);
+// The angle turned along the path from s0 to s1, ∫|ω| ds, radians. Slerp's and nlerp's are
+// exact: both run along one great circle of the quaternion sphere without turning back, so
+// the angle is that of the arc between the path's ends (for nlerp none if the path is
+// undefined between them). The Euler path's is composite Simpson over `intervals`, rounded
+// up to an even number.
+std::optional<double> pathLength(Interpolation method, const InterpolationEnds& ends,
+                                 double s0 = 0.0, double s1 = 1.0, int intervals = 1024);
 
 // The angle between two attitudes, radians in [0, π]: the shortest turn from one to the other.
 double angleBetween(const EulerParams& a, const EulerParams& b);

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 
 #include "core/scaled_norm.hpp"
 
@@ -47,6 +48,11 @@ EulerParams integrateRK4(const EulerParams& q, const Eigen::Vector3d& omegaBody,
   const Eigen::Vector4d k3 = f(y + h / 2 * k2);
   const Eigen::Vector4d k4 = f(y + h * k3);
   return EulerParams::fromVector(y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)).normalized();
+}
+
+double longestStableStep(const Eigen::Vector3d& omegaBody) {
+  const double rate = scaledNorm(omegaBody) / 2.0;
+  return rate > 0.0 ? kRk4StableProduct / rate : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace gimbal

@@ -28,4 +28,12 @@ EulerParams integrateExact(const EulerParams& q, const Eigen::Vector3d& omegaBod
 // Classic RK4 on eq. 9, then renormalised.
 EulerParams integrateRK4(const EulerParams& q, const Eigen::Vector3d& omegaBody, double h);
 
+// RK4 is stable for hλ on the negative real axis down to −2.785 and on the imaginary axis up
+// to 2√2 ≈ 2.83. A step counts as stable when h·λ_max is at most this, a margin for what a
+// linearisation leaves out (docs/math.md §4 and §5, "The step").
+inline constexpr double kRk4StableProduct = 2.5;
+// The longest stable step of integrateRK4 at body rate ω: eq. 9's rates are ±i|ω|/2, so
+// h|ω|/2 ≤ kRk4StableProduct; infinite at rest.
+double longestStableStep(const Eigen::Vector3d& omegaBody);
+
 }  // namespace gimbal

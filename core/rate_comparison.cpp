@@ -72,6 +72,13 @@ RateSample RateStepper::sample() const {
   return s;
 }
 
+bool RateSample::finite() const {
+  return std::isfinite(t) && reference.toVector().allFinite() && rk4.toVector().allFinite() &&
+         eulerIntegrated.allFinite() && referenceEuler.angles.allFinite() &&
+         (!referenceRates || referenceRates->allFinite()) && std::isfinite(errRk4Deg) &&
+         std::isfinite(errEulerDeg);
+}
+
 RateSample simulateRatesTo(const RateComparison& settings, long n) {
   RateStepper stepper(settings);
   stepper.advanceTo(n);

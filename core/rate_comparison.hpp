@@ -43,6 +43,8 @@ struct RateSample {
   double errEulerDeg = 0.0;
 
   double beta() const { return referenceEuler.angles[1]; }  // the reference's middle angle
+  // Whether the numbers a row prints are finite (the Euler rates are none at lock).
+  bool finite() const;
   bool referenceAtLock() const { return referenceEuler.gimbalLock; }
 };
 

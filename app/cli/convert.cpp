@@ -13,6 +13,7 @@
 
 #include "cli/errors.hpp"
 #include "cli/numbers.hpp"
+#include "cli/output.hpp"
 #include "core/conventions.hpp"
 #include "core/euler.hpp"
 #include "core/matrix.hpp"
@@ -336,9 +337,9 @@ void runConvert(const ConvertOptions& opt) {
       out.json["equivalents"] = {{"quaternion", quaternionConventionsJson},
                                  {"euler", out.equivalents}};
     }
-    std::cout << out.json.dump() << '\n';
+    print(out.json.dump() + '\n');
   } else {
-    std::cout << out.text.str();
+    print(out.text.str());
   }
 }
 

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <future>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -17,6 +16,8 @@
 #include "cli/errors.hpp"
 #include "cli/image_size.hpp"
 #include "cli/numbers.hpp"
+#include "cli/output.hpp"
+#include "files/atomic_file.hpp"
 #include "frame/frame_composer.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
@@ -159,6 +160,22 @@ void writeImage(const render::Image& image, const std::string& path) {
   if (!render::writePng(image, path, error)) throw UsageError(error);
 }
 
+// Refuses an output writeImage would refuse (a device, a FIFO, a directory), before the
+// frames are drawn.
+void checkOutput(const std::string& path) {
+  try {
+    checkWritableTarget(path);
+  } catch (const FileError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::string framePath(const std::string& directory, std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame-%04zu.png", index);
+  return (std::filesystem::path(directory) / name).string();
+}
+
 class Snapshotter {
  public:
   Snapshotter(backends::Backend backend, bool highContrast) : highContrast_(highContrast) {
@@ -205,7 +222,7 @@ class Snapshotter {
 
 void runSnapshot(const SnapshotOptions& opt) {
   if (opt.listPresets) {
-    for (const auto& name : presetNames()) std::cout << name << '\n';
+    for (const auto& name : presetNames()) print(name + '\n');
     return;
   }
   if (opt.output.empty())
@@ -228,19 +245,22 @@ void runSnapshot(const SnapshotOptions& opt) {
       try {
         labs::validateState(frame);
       } catch (const StateError& e) {
-        throw UsageError("--sweep " + sweep->parameter + " = " + formatNumber(v) + ": " + e.what());
+        throw UsageError("--sweep " + sweep->parameter + " = " + numberText(v) + ": " + e.what());
       }
     }
     std::error_code ec;
     std::filesystem::create_directories(opt.output, ec);
     if (ec) throw UsageError("cannot create directory " + opt.output + ": " + ec.message());
+    for (std::size_t i = 0; i < frames.size(); ++i) checkOutput(framePath(opt.output, i));
+  } else {
+    checkOutput(opt.output);
   }
 
   Snapshotter snapshotter(backend, opt.highContrast);
   if (!sweep) {
     writeImage(snapshotter.render(state, opt.width, opt.height), opt.output);
-    std::cout << "wrote " << opt.output << " (" << opt.width << "x" << opt.height << ", "
-              << snapshotter.backendName() << ")\n";
+    print("wrote " + opt.output + " (" + std::to_string(opt.width) + "x" +
+          std::to_string(opt.height) + ", " + snapshotter.backendName() + ")\n");
     return;
   }
   // Each frame's PNG is encoded on a second thread while the next frame renders: encoding
@@ -248,17 +268,15 @@ void runSnapshot(const SnapshotOptions& opt) {
   std::future<void> writing;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     render::Image image = snapshotter.render(frames[i], opt.width, opt.height);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame-%04zu.png", i);
-    const std::string path = (std::filesystem::path(opt.output) / name).string();
+    const std::string path = framePath(opt.output, i);
     if (writing.valid()) writing.get();  // rethrows the previous frame's write error
     writing = std::async(std::launch::async,
                          [image = std::move(image), path] { writeImage(image, path); });
   }
   writing.get();
-  std::cout << "wrote " << sweep->values.size() << " frames to " << opt.output << "/ ("
-            << sweep->parameter << " " << formatNumber(sweep->values.front()) << " .. "
-            << formatNumber(sweep->values.back()) << ", " << snapshotter.backendName() << ")\n";
+  print("wrote " + std::to_string(sweep->values.size()) + " frames to " + opt.output + "/ (" +
+        sweep->parameter + " " + formatNumber(sweep->values.front()) + " .. " +
+        formatNumber(sweep->values.back()) + ", " + snapshotter.backendName() + ")\n");
 }
 
 }  // namespace
@@ -278,8 +296,10 @@ void addSnapshotCommand(CLI::App& app) {
   cmd->add_option("--elevation", opt->elevation, "gunner elevation in [-90, 90], degrees");
   cmd->add_option("--euler", opt->euler, "SEQ A B C: gimbal sequence and angles, degrees")
       ->expected(4);
-  cmd->add_option("--width", opt->width, "image width, 16..8192 (default 1280)");
-  cmd->add_option("--height", opt->height, "image height, 16..8192 (default 720)");
+  cmd->add_option("--width", opt->width, "image width, 16..8192 (default 1280)")
+      ->check(wholeNumber<int>());
+  cmd->add_option("--height", opt->height, "image height, 16..8192 (default 720)")
+      ->check(wholeNumber<int>());
   cmd->add_flag("--no-ui", opt->noUi, "leave out the ImGui panels");
   cmd->add_flag("--high-contrast", opt->highContrast,
                 "the window's high-contrast theme (H): dark sky, opaque lines, boxed labels");

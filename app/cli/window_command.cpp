@@ -11,6 +11,9 @@
 
 #include "cli/errors.hpp"
 #include "cli/image_size.hpp"
+#include "cli/numbers.hpp"
+#include "cli/output.hpp"
+#include "files/atomic_file.hpp"
 #include "labs/state_file.hpp"
 #include "state/presets.hpp"
 #include "window/layout.hpp"
@@ -60,7 +63,7 @@ void checkCount(const char* option, const std::optional<int>& value, int min) {
 
 void runWindowCommand(const Options& opt) {
   if (opt.listPresets) {
-    for (const auto& name : presetNames()) std::cout << name << '\n';
+    for (const auto& name : presetNames()) print(name + '\n');
     return;
   }
   namespace fs = std::filesystem;
@@ -102,6 +105,11 @@ void runWindowCommand(const Options& opt) {
     }
     const fs::path parent = fs::path(*opt.screenshot).parent_path();
     checkWritableDirectory("--screenshot", parent.empty() ? fs::path(".") : parent);
+    try {
+      checkWritableTarget(*opt.screenshot);
+    } catch (const FileError& e) {
+      throw UsageError(std::string("--screenshot: ") + e.what());
+    }
   }
   if (opt.screenshotDir) {
     if (opt.screenshotDir->empty()) throw UsageError("--screenshot-dir needs a directory");
@@ -138,13 +146,17 @@ void addWindowCommand(CLI::App& app) {
       ->excludes(preset);
   cmd->add_option("--scale", opt->scale, "font scale for projectors, 0.5..3 (Ctrl +/-)");
   cmd->add_option("--frames", opt->frames,
-                  "render N frames (3..10000: ImGui settles in 3), save --screenshot, exit");
+                  "render N frames (3..10000: ImGui settles in 3), save --screenshot, exit")
+      ->check(wholeNumber<int>());
   cmd->add_option("--screenshot", opt->screenshot, "the PNG --frames writes");
   cmd->add_option("--bench-frames", opt->benchFrames,
                   "render N frames (1..10000) unchanged, then N with the sweep playing, and print "
-                  "the median, p95 and max frame times");
-  cmd->add_option("--width", opt->width, "window width (default: as last time, or 1600)");
-  cmd->add_option("--height", opt->height, "window height (default: as last time, or 900)");
+                  "the median, p95 and max frame times")
+      ->check(wholeNumber<int>());
+  cmd->add_option("--width", opt->width, "window width (default: as last time, or 1600)")
+      ->check(wholeNumber<int>());
+  cmd->add_option("--height", opt->height, "window height (default: as last time, or 900)")
+      ->check(wholeNumber<int>());
   cmd->add_option("--screenshot-dir", opt->screenshotDir,
                   "where F12 saves screenshots (default: the current directory)");
   cmd->add_flag("--list-presets", opt->listPresets, "list the presets and exit");

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace gimbal {
@@ -17,11 +19,39 @@ namespace {
   throw FileError("cannot write " + path + ": " + what + ": " + std::strerror(error));
 }
 
+// The name a write to `path` lands on: the end of its chain of symbolic links (a link's
+// target may not exist yet), so that the rename replaces the target, not the link.
+std::string followLinks(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path target = path;
+  for (int hops = 0; hops < 40; ++hops) {  // Linux's own limit (ELOOP)
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(target, ec))) return target.string();
+    const fs::path next = fs::read_symlink(target, ec);
+    if (ec) fail(path, "cannot read the link", ec.value());
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  fail(path, "cannot follow the link", ELOOP);
+}
+
+// The permissions of the regular file at `target`, if one is there. Anything else there (a
+// device, a FIFO, a directory) is refused: renaming over it would replace, say, /dev/null.
+std::optional<mode_t> existingFileMode(const std::string& path, const std::string& target) {
+  struct stat info {};
+  if (::lstat(target.c_str(), &info) != 0) return std::nullopt;
+  if (!S_ISREG(info.st_mode)) throw FileError("cannot write " + path + ": not a regular file");
+  return info.st_mode & 07777;
+}
+
 }  // namespace
 
+void checkWritableTarget(const std::string& path) { existingFileMode(path, followLinks(path)); }
+
 void writeFileAtomically(const std::string& path, std::string_view bytes) {
+  const std::string target = followLinks(path);
+  const std::optional<mode_t> mode = existingFileMode(path, target);
   // mkstemp in the target's directory, so that the rename never crosses file systems.
-  std::string pattern = path + ".tmp-XXXXXX";
+  std::string pattern = target + ".tmp-XXXXXX";
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = mkstemp(name.data());
@@ -42,16 +72,17 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  // mkstemp makes the file 0600; give it the permissions a normal new file would get.
+  // mkstemp makes the file 0600: keep the replaced file's permissions, or give a new file
+  // those a normal new file would get.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
+  ::fchmod(fd, mode ? *mode : 0666 & ~mask);
   if (::close(fd) != 0) {
     const int error = errno;
     std::remove(tmp.c_str());
     fail(path, "close failed", error);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (std::rename(tmp.c_str(), target.c_str()) != 0) {
     const int error = errno;
     std::remove(tmp.c_str());
     fail(path, "rename failed", error);

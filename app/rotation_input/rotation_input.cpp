@@ -8,6 +8,13 @@
 
 namespace gimbal::rotation_input {
 
+void checkAngleDegrees(double degrees) {
+  if (!std::isfinite(degrees) || std::abs(degrees) > kMaxAngleDegrees) {
+    throw InputError("must be finite and within ±" + numberText(kMaxAngleDegrees) +
+                     " degrees, got " + numberText(degrees));
+  }
+}
+
 EulerSequence parseSequence(std::string_view name) {
   if (const std::optional<EulerSequence> sequence = EulerSequence::parse(std::string(name))) {
     return *sequence;
@@ -49,7 +56,7 @@ Repaired<EulerParams> readQuaternion(const Eigen::Vector4d& e, const RepairPolic
 }
 
 EulerParams readAxisAngle(const Eigen::Vector3d& axis, double angle) {
-  if (axis == Eigen::Vector3d::Zero()) {
+  if (axis.cwiseAbs().maxCoeff() == 0.0) {
     throw InputError("the axis of an axis-angle must be nonzero");
   }
   return EulerParams::fromAxisAngle(axis, angle);

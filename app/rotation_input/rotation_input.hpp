@@ -28,6 +28,15 @@ inline constexpr double kRepairLimit = 0.01;
 // Deviations below this are rounding in the typed digits and worth no warning.
 inline constexpr double kWarnThreshold = 1e-9;
 
+// The largest angle a state or a simulation starts from, degrees: far beyond any lesson, and
+// small enough that degrees to radians and sin/cos stay exact to ~1e-10°. (convert reads a
+// rotation, not a state, and reduces any finite angle instead: degreesToRadians.)
+inline constexpr double kMaxAngleDegrees = 1e6;
+
+// InputError "must be finite and within ±1e+06 degrees, got 1e+07" unless `degrees` is;
+// the caller puts the name of what it read in front.
+void checkAngleDegrees(double degrees);
+
 // "ZYX", "zyx", "Z-Y-X", ... (EulerSequence::parse); InputError naming the valid ones.
 EulerSequence parseSequence(std::string_view name);
 
@@ -52,7 +61,8 @@ Repaired<Eigen::Matrix3d> readMatrix(const Eigen::Matrix3d& m, const RepairPolic
 // Euler parameters (ε1, ε2, ε3, ε4), scalar last: nonzero and within the policy's distance of
 // unit length; normalised. The norm is scaled, so 1e-300 and 1e300 read as well as 1.
 Repaired<EulerParams> readQuaternion(const Eigen::Vector4d& e, const RepairPolicy& policy);
-// A turn by `angle` radians about `axis`, which may have any finite nonzero length.
+// A turn by `angle` radians about `axis`, which may have any finite nonzero length (1e-200
+// as well as 1e200).
 EulerParams readAxisAngle(const Eigen::Vector3d& axis, double angle);
 
 // An angle of a rotation in degrees as radians, reduced modulo 360° first, which is exact:

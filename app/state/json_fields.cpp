@@ -1,11 +1,9 @@
 #include "state/json_fields.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "rotation_input/rotation_input.hpp"
+#include "text/number_text.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::json_fields {
@@ -63,26 +61,11 @@ std::string describe(const Json& value) {
   }
 }
 
-std::string numberText(double value) {
-  char buffer[32];
-#ifdef __EMSCRIPTEN__
-  // Emscripten 3.1.6's libc++ has no floating-point to_chars: the fewest %g digits that
-  // read back as the same double (in a message, as short as to_chars' but in %g's format).
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-#else
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
-#endif
-}
-
 void checkAngle(double value, const std::string& where) {
-  if (!std::isfinite(value) || std::abs(value) > kMaxAngleDegrees) {
-    throw StateError(where + " must be finite and within ±" + numberText(kMaxAngleDegrees) +
-                     " degrees, got " + numberText(value));
+  try {
+    rotation_input::checkAngleDegrees(value);
+  } catch (const rotation_input::InputError& e) {
+    throw StateError(where + " " + e.what());
   }
 }
 

@@ -25,9 +25,6 @@ using Json = nlohmann::json;
 inline constexpr int kMaxDepth = 8;
 // The largest state or layout file read (README, Limits and hostile input).
 inline constexpr std::size_t kMaxFileBytes = 1 << 20;
-// The largest angle a state holds, degrees: far beyond any lesson, and small enough that
-// degrees to radians and sin/cos stay exact to ~1e-10°.
-inline constexpr double kMaxAngleDegrees = 1e6;
 
 // Parses untrusted JSON text. Throws StateError with one line: nlohmann's message without
 // its "[json.exception...]" prefix ("parse error at line L, column C: ..."), quoting at
@@ -43,16 +40,13 @@ std::string messageOf(const Json::exception& e);
 // else by its type ("an array"). Never the whole value.
 std::string describe(const Json& value);
 
-// A number for a message, in the shortest form that reads back the same ("1e+300").
-std::string numberText(double value);
-
 // Rejects keys outside `allowed`, naming the object they were found in.
 void checkKeys(const Json& object, const std::string& where,
                const std::vector<std::string>& allowed);
 
 double readNumber(const Json& value, const std::string& where);
 
-// Throws StateError unless `value` is finite and within ±kMaxAngleDegrees.
+// Throws StateError unless `value` is finite and within ±rotation_input::kMaxAngleDegrees.
 void checkAngle(double value, const std::string& where);
 
 // Reads an array of exactly out.size() numbers.

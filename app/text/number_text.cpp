@@ -3,8 +3,27 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace gimbal {
+
+std::string numberText(double value) {
+  // The fewest significant digits that read back as the same double (snprintf and strtod:
+  // Emscripten 3.1.6's libc++ has no floating-point to_chars).
+  char buffer[48];
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, value);
+  const double magnitude = std::abs(value);
+  if (value != 0.0 && !(magnitude >= 1e-4 && magnitude < 1e6)) return buffer;  // "1e+300"
+  // As typed between: "0.0001", "300000", "30.0000000001".
+  const int exponent = value == 0.0 ? 0 : static_cast<int>(std::floor(std::log10(magnitude)));
+  std::snprintf(buffer, sizeof buffer, "%.*f", std::max(0, digits - 1 - exponent), value);
+  return buffer;
+}
 
 std::string formatNumber(double value) {
   char buffer[64];

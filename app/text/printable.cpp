@@ -42,7 +42,9 @@ std::string escapeOf(std::string_view text, std::size_t i, std::size_t length) {
       default:
         break;
     }
-    return byte(0) < 0x20 || byte(0) == 0x7F ? hexEscape("\\x%02x", byte(0)) : "";
+    // A byte of 0x80 and above alone starts no whole UTF-8 sequence: shown by its value, so
+    // that no terminal or browser guesses what it means.
+    return byte(0) < 0x20 || byte(0) >= 0x7F ? hexEscape("\\x%02x", byte(0)) : "";
   }
   if (length == 2 && byte(0) == 0xC2 && byte(1) >= 0x80 && byte(1) <= 0x9F) {
     return hexEscape("\\u%04x", byte(1));  // C1 controls U+0080..U+009F, NEL among them
@@ -77,7 +79,9 @@ std::string printable(std::string_view text, std::size_t maxBytes) {
 }
 
 std::string quoteValue(std::string_view text) {
-  return "'" + printable(text, kQuotedValueBytes) + "'";
+  const std::string shown = printable(text, kQuotedValueBytes);
+  const bool cut = printable(text, text.size() * 4 + 3) != shown;  // an escape is ≤ 4 bytes
+  return "'" + shown + "'" + (cut ? " (cut from " + std::to_string(text.size()) + " bytes)" : "");
 }
 
 }  // namespace gimbal

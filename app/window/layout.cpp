@@ -7,6 +7,7 @@
 
 #include "files/atomic_file.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::window {
 

@@ -43,12 +43,12 @@ TEST(SimulateInterpolate, CsvMatchesTheLibrary) {
       for (int i = 0; i < 4; ++i) {
         expectClose(csv.number(n, "q_" + name + "_" + std::to_string(i + 1)), q.toVector()[i], at);
       }
-      expectClose(csv.number(n, "omega_" + name + "_deg"), rad2deg(angularSpeed(m.method, ends, s)),
-                  at);
+      expectClose(csv.number(n, "omega_" + name + "_deg"),
+                  rad2deg(angularSpeed(m.method, ends, s).value()), at);
       expectClose(csv.number(n, "to_go_" + name + "_deg"), rad2deg(angleBetween(q, b)), at);
       // The length so far, against the library's own integral from 0.
       EXPECT_NEAR(csv.number(n, "length_" + name + "_deg"),
-                  rad2deg(pathLength(m.method, ends, 0.0, s)), 1e-9)
+                  rad2deg(pathLength(m.method, ends, 0.0, s).value()), 1e-9)
           << at;
     }
   }

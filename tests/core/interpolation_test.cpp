@@ -82,8 +82,8 @@ TEST(Interpolation, SlerpTurnsAtAConstantRateEqualToTheAngleOfAInverseB) {
     }
     EXPECT_LT(highest - lowest, 1e-9 * angle) << n;
     EXPECT_NEAR(highest, angle, 1e-9) << n;
-    EXPECT_NEAR(angularSpeed(Interpolation::Slerp, e, 0.3), angle, 1e-12) << n;
-    EXPECT_NEAR(pathLength(Interpolation::Slerp, e), angle, 1e-12) << n;
+    EXPECT_NEAR(angularSpeed(Interpolation::Slerp, e, 0.3).value(), angle, 1e-12) << n;
+    EXPECT_NEAR(pathLength(Interpolation::Slerp, e).value(), angle, 1e-12) << n;
   }
 }
 
@@ -93,7 +93,7 @@ TEST(Interpolation, EachSpeedIsTheDerivativeOfItsPath) {
     const InterpolationEnds e = randomEnds(rng);
     for (Interpolation m : kMethods) {
       for (double s : {0.05, 0.3, 0.5, 0.81, 0.95}) {
-        const double w = angularSpeed(m, e, s);
+        const double w = angularSpeed(m, e, s).value();
         EXPECT_NEAR(differencedSpeed(m, e, s, 1e-5), w, 1e-6 * std::max(1.0, w))
             << e.sequence.name() << " method " << static_cast<int>(m) << " s = " << s;
       }
@@ -109,9 +109,10 @@ TEST(Interpolation, NlerpsSpeedIsTwoSinOmegaOverThePathsSquaredLength) {
   const double omega = std::acos(q.a.toVector().dot(q.b.toVector()));
   for (double s : {0.0, 0.2, 0.5, 0.7, 1.0}) {
     const double p2 = ((1 - s) * q.a.toVector() + s * q.b.toVector()).squaredNorm();
-    EXPECT_NEAR(angularSpeed(Interpolation::Nlerp, e, s), 2 * std::sin(omega) / p2, 1e-12) << s;
+    EXPECT_NEAR(angularSpeed(Interpolation::Nlerp, e, s).value(), 2 * std::sin(omega) / p2, 1e-12)
+        << s;
   }
-  EXPECT_NEAR(angularSpeed(Interpolation::Nlerp, e, 0.5), 4 * std::tan(omega / 2), 1e-12);
+  EXPECT_NEAR(angularSpeed(Interpolation::Nlerp, e, 0.5).value(), 4 * std::tan(omega / 2), 1e-12);
 }
 
 TEST(Interpolation, NlerpFollowsSlerpsArcSoItsLengthIsTheSame) {
@@ -125,26 +126,28 @@ TEST(Interpolation, NlerpFollowsSlerpsArcSoItsLengthIsTheSame) {
       // On the shortest arc from A to B: the two legs add up to the whole.
       EXPECT_NEAR(eigenAngle(q.a, x) + eigenAngle(x, q.b), angle, 1e-7) << n;
     }
-    EXPECT_NEAR(pathLength(Interpolation::Nlerp, e), angle, 1e-7 * std::max(1.0, angle)) << n;
+    EXPECT_NEAR(pathLength(Interpolation::Nlerp, e).value(), angle, 1e-7 * std::max(1.0, angle))
+        << n;
   }
 }
 
 TEST(Interpolation, TheEulerPathIsLongerAndNearLockFarLonger) {
   // Far from lock a little longer than the shortest turn.
   const InterpolationEnds regular = ends("ZYX", {10, 20, 30}, {60, -10, 45});
-  EXPECT_GT(pathLength(Interpolation::EulerLinear, regular),
-            pathLength(Interpolation::Slerp, regular) + 1e-3);
+  EXPECT_GT(pathLength(Interpolation::EulerLinear, regular).value(),
+            pathLength(Interpolation::Slerp, regular).value() + 1e-3);
   // Near β = 90°, α and γ turn about nearly opposite axes and only α − γ moves the body much:
   // Z-Y-X (0°, 85°, 0°) and (170°, 85°, −170°) are 22° apart, but mixing the angles runs
   // α − γ through 340°, nearly a whole turn about the vertical.
   const InterpolationEnds nearLock = ends("ZYX", {0, 85, 0}, {170, 85, -170});
-  const double shortest = pathLength(Interpolation::Slerp, nearLock);
+  const double shortest = pathLength(Interpolation::Slerp, nearLock).value();
   EXPECT_LT(rad2deg(shortest), 25.0);
-  EXPECT_GT(pathLength(Interpolation::EulerLinear, nearLock), 10 * shortest);
+  EXPECT_GT(pathLength(Interpolation::EulerLinear, nearLock).value(), 10 * shortest);
   std::mt19937_64 rng(16);
   for (int n = 0; n < 200; ++n) {
     const InterpolationEnds e = randomEnds(rng);
-    EXPECT_GE(pathLength(Interpolation::EulerLinear, e), pathLength(Interpolation::Slerp, e) - 1e-9)
+    EXPECT_GE(pathLength(Interpolation::EulerLinear, e).value(),
+              pathLength(Interpolation::Slerp, e).value() - 1e-9)
         << n;
   }
 }
@@ -153,16 +156,16 @@ TEST(Interpolation, WithoutTheFlipSlerpTakesTheLongWayRound) {
   // α from 170° to −170° about z: q_A·q_B < 0. Flipped, slerp turns the 20°; not, the 340°.
   InterpolationEnds e = ends("ZYX", {170, 0, 0}, {-170, 0, 0});
   EXPECT_TRUE(quaternionEnds(e).flipped);
-  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Slerp, e)), 20.0, 1e-9);
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Slerp, e).value()), 20.0, 1e-9);
   e.shortWay = false;
   EXPECT_FALSE(quaternionEnds(e).flipped);
-  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Slerp, e)), 340.0, 1e-9);
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Slerp, e).value()), 340.0, 1e-9);
   // Half way it is at α = 0, the far side: 170° from both ends.
   const EulerParams half = interpolate(Interpolation::Slerp, e, 0.5);
   EXPECT_NEAR(rad2deg(angleBetween(half, quaternionEnds(e).a)), 170.0, 1e-9);
   EXPECT_NEAR(rad2deg(angleBetween(half, EulerParams::identity())), 0.0, 1e-9);
   // The Euler angles go the long way too: α through 0.
-  EXPECT_NEAR(rad2deg(pathLength(Interpolation::EulerLinear, e)), 340.0, 1e-9);
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::EulerLinear, e).value()), 340.0, 1e-9);
 }
 
 TEST(Interpolation, TheTurnBetweenIsTheAngleOfTheGivenQuaternions) {
@@ -174,6 +177,33 @@ TEST(Interpolation, TheTurnBetweenIsTheAngleOfTheGivenQuaternions) {
   t = turnBetween(a, {-b.eps, -b.eta});  // the same attitude, the other way round
   EXPECT_NEAR(t.angle, 2 * kPi - 1.2, 1e-12);
   EXPECT_NEAR(turnBetween(a, a).angle, 0.0, 1e-15);
+}
+
+// Issue 20: from an attitude to itself the long way, q_B = −q_A and nlerp's straight line
+// passes through the zero quaternion at s = ½. There it is undefined (none, not 1e18); on
+// either side the attitude stands still, so the length up to the pass is 0.
+TEST(Nlerp, IsUndefinedWhereItsLinePassesThroughZeroAndRightEverywhereElse) {
+  InterpolationEnds e = ends("ZYX", {0, 0, 0}, {360, 0, 0});
+  e.shortWay = false;
+  EXPECT_FALSE(isDefined(Interpolation::Nlerp, e, 0.5));
+  EXPECT_FALSE(angularSpeed(Interpolation::Nlerp, e, 0.5).has_value());
+  EXPECT_FALSE(pathLength(Interpolation::Nlerp, e).has_value());
+  EXPECT_TRUE(isDefined(Interpolation::Slerp, e, 0.5));
+  EXPECT_NEAR(angleBetween(interpolate(Interpolation::Nlerp, e, 0.5), EulerParams::identity()), 0.0,
+              1e-12);
+  EXPECT_NEAR(angularSpeed(Interpolation::Nlerp, e, 0.25).value(), 0.0, 1e-9);
+  EXPECT_NEAR(pathLength(Interpolation::Nlerp, e, 0.0, 0.4).value(), 0.0, 1e-9);
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Slerp, e).value()), 360.0, 1e-9);
+
+  // One degree short of it, nlerp is defined everywhere and turns the same 359° as slerp,
+  // though almost all of it near s = ½ (Simpson's rule on 1024 intervals missed it).
+  e = ends("ZYX", {0, 0, 0}, {359, 0, 0});
+  e.shortWay = false;
+  EXPECT_TRUE(isDefined(Interpolation::Nlerp, e, 0.5));
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Nlerp, e).value()), 359.0, 1e-9);
+  EXPECT_NEAR(rad2deg(pathLength(Interpolation::Nlerp, e, 0.0, 0.5).value() +
+                      pathLength(Interpolation::Nlerp, e, 0.5, 1.0).value()),
+              359.0, 1e-9);
 }
 
 }  // namespace

@@ -14,6 +14,9 @@ endfunction()
 gimbal_fuzzer(convert LIBS gimbal_cli gimbal_text)
 # The state file parser, and what it accepts saves and loads back.
 gimbal_fuzzer(state LIBS gimbal_labs)
+# Every lab's scene and panels for every state the parser accepts: only finite numbers.
+gimbal_fuzzer(labs LIBS gimbal_labs)
+target_include_directories(fuzz_labs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # The layout file parser.
 gimbal_fuzzer(layout LIBS gimbal_window gimbal_labs)
 # The core conversions with their invariants.

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -205,7 +206,164 @@ TEST_F(HostileInput, SweepsThatCannotBeWritten) {
   expectRefused({"snapshot", "--sweep", "azimuth:-1e308:1e308:1", "-o", path("f")},
                 "the limit is 10000");
   expectRefused({"snapshot", "--sweep", "elevation:80:100:5", "-o", path("f")},
-                "--sweep elevation = 95.0000000: elevation must be within [-90, 90]");
+                "--sweep elevation = 95: elevation must be within [-90, 90]");
+}
+
+// ---- issue 20: never a wrong number ---------------------------------------------------
+
+const std::string kControlRun =
+    "simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle 0 0 1 350 --law plain ";
+
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+// 3. Explicit RK4 went unstable and printed nan and 5.4e277 with exit 0. Now a step beyond
+// h·λ_max = 2.5 is refused, naming the longest that works (docs/math.md §5: λ_max = 100/s
+// for K_d = 100 on I1 = 1, so 0.025 s).
+TEST_F(HostileInput, StepsTooLongForTheIntegratorAreRefusedWithTheLongestThatWorks) {
+  const std::string plant = "simulate control --inertia 1 2 3 --start axis-angle 0 0 1 350 ";
+  expectRefused(words(plant + "--k 1 --kd 100 --law plain --step 0.1 --duration 30"),
+                "--step 0.1 is too long for this body and these gains");
+  expectRefused(words(plant + "--k 1 --kd 100 --law plain --step 0.1 --duration 30"),
+                "the longest step that works is 0.0249988");
+  expectRefused(words(plant + "--k 1e10 --kd 2 --law plain --step 0.01 --duration 1"), "too long");
+  expectRefused(words(plant + "--k 1 --kd 1e10 --law plain --step 0.01 --duration 1"), "too long");
+  expectRefused(words(plant + "--k 1 --kd 2 --start-rates 1000 0 0 --law plain --step 0.01 "
+                              "--duration 1"),
+                "too long");
+  expectRefused(words(kControlRun + "--step 1e308 --duration 1e308"), "--step");
+  expectRefused(words("simulate rates --omega 1e80 0 0 --start ZYX 0 0 0 --step 0.1 --duration 1"),
+                "--step 0.1 is too long for |ω| = 1.00e+80 °/s: RK4 on eq. 9 needs h·|ω|/2 <= 2.5");
+  expectStateRefused(
+      write("stiff.json", R"({"scene": "control", "control": {"kd": [100], "h": 0.1}})"),
+      "control.h = 0.1 s is too long for this body and these gains: RK4 is stable up to 0.02499");
+}
+
+// ... and a step just inside the bound runs, every number finite.
+TEST_F(HostileInput, AStepJustInsideTheBoundGivesOnlyFiniteNumbers) {
+  const CommandResult r = test::runCommand(
+      GIMBAL_LAB_EXE, words("simulate control --inertia 1 2 3 --k 1 --kd 100 --start axis-angle "
+                            "0 0 1 350 --law plain --step 0.0249 --duration 30 --every 10"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::getline(lines, line);  // the header
+  int rows = 0;
+  for (; std::getline(lines, line); ++rows) {
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) {
+      ASSERT_TRUE(std::isfinite(std::strtod(cell.c_str(), nullptr))) << line;
+      ASSERT_EQ(cell.find("nan"), std::string::npos) << line;
+    }
+  }
+  EXPECT_GT(rows, 100);
+}
+
+// ... and nlerp through the zero quaternion (q_B = −q_A, the long way from 0° to 360°) is
+// undefined at s = ½, not 3.7e18 °/s and 2.4e15° long.
+TEST_F(HostileInput, NlerpThroughTheZeroQuaternionIsUndefinedNotHuge) {
+  const CommandResult r = test::runCommand(
+      GIMBAL_LAB_EXE, words("simulate interpolate --from euler:ZYX 0 0 0 --to euler:ZYX 360 0 0 "
+                            "--long-way --samples 3 --json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string middle = r.out.substr(r.out.find("\"s\":0.5"));
+  EXPECT_NE(middle.find("\"omega_nlerp_deg\":null"), std::string::npos) << middle;
+  EXPECT_NE(middle.find("\"length_nlerp_deg\":null"), std::string::npos) << middle;
+  EXPECT_NE(r.out.find("\"slerp\":360"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"nlerp\":null"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("e+1"), std::string::npos) << "a huge number: " << r.out;
+}
+
+// 4. One angle limit (±1e6°, rotation_input::kMaxAngleDegrees) for every lab and option.
+TEST_F(HostileInput, AnglesBeyondTheLimitAreRefusedByEveryLabAndOption) {
+  const std::string limit = "every angle must be finite and within ±1e+06 degrees, got ";
+  expectRefused(words("simulate rates --omega 0 0 1 --start ZYX 1e7 0 0 --step 0.1 --duration 1"),
+                "--start: " + limit + "1e+07");
+  expectRefused(words("simulate rates --omega 0 0 1 --radians --start ZYX 0 0 1e5 --step 0.1 "
+                      "--duration 1"),
+                "--start: " + limit);
+  expectRefused(words("simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle 0 0 1 "
+                      "1e308 --law plain --step 0.01 --duration 1"),
+                "--start: " + limit + "1e+308");
+  expectRefused(words(kControlRun + "--desired euler:ZYX 0 -2e6 0 --step 0.01 --duration 1"),
+                "--desired: " + limit + "-2e+06");
+  expectRefused(words("simulate interpolate --from euler:ZYX 1e308 0 0 --to euler:ZYX 0 0 0 "
+                      "--samples 3"),
+                "--from: " + limit + "1e+308");
+  const std::string state = "must be finite and within ±1e+06 degrees, got 1e+07";
+  expectStateRefused(write("r.json", R"({"scene": "rates", "rates": {"start": [1e7, 0, 0]}})"),
+                     "rates.start " + state);
+  expectStateRefused(
+      write("c.json", R"({"scene": "control", "control": {"start": {"angle": 1e7}}})"),
+      "control.start.angle " + state);
+  expectStateRefused(
+      write("d.json", R"({"scene": "control", "control": {"desired": {"angle": 1e308}}})"),
+      "control.desired.angle must be finite and within ±1e+06 degrees, got 1e+308");
+}
+
+// 5. An axis of any nonzero length is an axis, on the command line as in convert.
+TEST_F(HostileInput, ATinyAxisIsAnAxis) {
+  const CommandResult r = test::runCommand(
+      GIMBAL_LAB_EXE, words("simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle "
+                            "1e-200 0 0 10 --law plain --step 0.01 --duration 0.01 --json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string q = r.out.substr(r.out.find("\"q\":["), 60);
+  // A 10° turn about x: ε1 = sin 5° = 0.0871557...
+  EXPECT_NE(q.find("[0.0871557"), std::string::npos) << q;
+  expectRefused(words("simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle 0 0 0 10 "
+                      "--law plain --step 0.01 --duration 1"),
+                "the axis of an axis-angle must be nonzero");
+}
+
+// 6. Numbers are decimal, whole numbers fit their type: nothing is saturated or guessed.
+TEST_F(HostileInput, NumbersThatAreNotPlainDecimalOrDoNotFitAreRefused) {
+  const std::string rates = "simulate rates --omega 0 0 1 --start ZYX 0 0 0 --step 0.1 ";
+  expectRefused(words(rates + "--duration 1 --every 99999999999999999999"),
+                "--every: '99999999999999999999' is out of range");
+  expectRefused(words(rates + "--duration 1 --every 9223372036854775808"), "is out of range");
+  expectRefused(words(rates + "--duration 1 --every 0x10"), "'0x10' is not a whole number");
+  expectRefused({"snapshot", "--width", "2147483648", "-o", path("x.png")},
+                "--width: '2147483648' is out of range");
+  expectRefused({"window", "--frames", "2147483648", "--screenshot", path("x.png")},
+                "is out of range");
+  expectRefused({"simulate", "interpolate", "--from", "euler:ZYX", "0", "0", "0", "--to",
+                 "euler:ZYX", "1", "0", "0", "--samples", "+3 "},
+                "is not a whole number");
+  std::vector<std::string> hex = words(rates + "--duration 1");
+  hex[hex.size() - 3] = "0x10";  // --step 0x10
+  expectRefused(hex, "'0x10' is not a number");
+  hex[hex.size() - 3] = " 0.1";
+  expectRefused(hex, "' 0.1' is not a number");
+  hex[hex.size() - 3] = "0.1 ";
+  expectRefused(hex, "'0.1 ' is not a number");
+  expectRefused(
+      {"snapshot", "--preset", "control-unwinding", "--sweep", "time:0x1:30:1", "-o", path("f")},
+      "'0x1' is not a number");
+}
+
+// 7. Messages quote a short prefix and say it was cut, escape bytes that are not UTF-8, and
+// print a refused number with every digit it needs.
+TEST_F(HostileInput, MessagesQuoteShortEscapeAndShowEnoughDigits) {
+  std::vector<std::string> longStep = words(kControlRun + "--step 1 --duration 1");
+  longStep[longStep.size() - 3] = "1" + std::string(100000, '0') + "x";
+  expectRefused(longStep, "(cut from 100002 bytes)");
+  const CommandResult r = test::runCommand(GIMBAL_LAB_EXE, longStep);
+  EXPECT_LE(r.err.size(), 200u) << r.err;
+
+  const std::string bad = write("ff.json", "{\"scene\": \"gun\xff\"}");
+  // nlohmann refuses the byte and quotes what it read: escaped, never the raw byte.
+  expectStateRefused(bad, "ill-formed UTF-8 byte; last read: '\"gun\\xff'");
+  const CommandResult s =
+      test::runCommand(GIMBAL_LAB_EXE, {"snapshot", "--state", bad, "-o", path("x.png")});
+  EXPECT_EQ(s.err.find('\xff'), std::string::npos) << "a raw 0xFF byte in the message";
+
+  expectRefused({"snapshot", "--preset", "control-unwinding", "--sweep", "time:0:30.0000000001:1",
+                 "-o", path("f")},
+                "got 30.0000000001");
 }
 
 }  // namespace

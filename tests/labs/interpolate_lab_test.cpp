@@ -110,16 +110,17 @@ TEST(InterpolateRun, ThePresetsShowWhatTheReadmeSays) {
   const auto nearLockRun = modelOf(*lab().view(preset("interpolate-near-lock"))).run;
   const InterpolationRun& nearLock = *nearLockRun;
   EXPECT_LT(nearLock.shortestDeg(), 25.0);
-  EXPECT_GT(nearLock.path(Interpolation::EulerLinear).lengthDeg, 300.0);
+  EXPECT_GT(nearLock.path(Interpolation::EulerLinear).lengthDeg.value(), 300.0);
   // Slerp turns at its mean rate throughout; nlerp along the same arc, not quite evenly.
   const PathSeries& slerp = nearLock.path(Interpolation::Slerp);
   EXPECT_NEAR(slerp.maxSpeedDeg, slerp.meanSpeedDeg, 1e-9);
-  EXPECT_NEAR(slerp.lengthDeg, nearLock.shortestDeg(), 1e-9);
+  EXPECT_NEAR(slerp.lengthDeg.value(), nearLock.shortestDeg(), 1e-9);
   // interpolate-regular: far from lock all three are close in length.
   const auto regularRun = modelOf(*lab().view(preset("interpolate-regular"))).run;
   const InterpolationRun& regular = *regularRun;
-  EXPECT_LT(regular.path(Interpolation::EulerLinear).lengthDeg, 1.1 * regular.shortestDeg());
-  EXPECT_GT(regular.path(Interpolation::EulerLinear).lengthDeg, regular.shortestDeg());
+  EXPECT_LT(regular.path(Interpolation::EulerLinear).lengthDeg.value(),
+            1.1 * regular.shortestDeg());
+  EXPECT_GT(regular.path(Interpolation::EulerLinear).lengthDeg.value(), regular.shortestDeg());
   const PathSeries& nlerp = regular.path(Interpolation::Nlerp);
   EXPECT_GT(nlerp.maxSpeedDeg, 1.01 * nlerp.meanSpeedDeg);
 }
@@ -198,13 +199,14 @@ TEST(InterpolateLessons, TheLongWayRoundIs340DegreesAndTheFlipMakesIt20) {
   const auto kept = modelOf(*lab().view(s)).run;
   const InterpolationRun& run = *kept;
   EXPECT_LT(run.endsDot(), 0.0);
-  EXPECT_NEAR(run.path(Interpolation::Slerp).lengthDeg, 340.0, 1e-6);
+  EXPECT_NEAR(run.path(Interpolation::Slerp).lengthDeg.value(), 340.0, 1e-6);
   // The angle still to go rises to 180° (within a sample's turn) before it falls.
   const std::vector<double>& toGo = run.path(Interpolation::Slerp).toGoDeg;
   EXPECT_GT(*std::max_element(toGo.begin(), toGo.end()), 179.0);
   EXPECT_NEAR(toGo.front(), 20.0, 1e-9);
   s.section<InterpolateState>().shortWay = true;
-  EXPECT_NEAR(modelOf(*lab().view(s)).run->path(Interpolation::Slerp).lengthDeg, 20.0, 1e-6);
+  EXPECT_NEAR(modelOf(*lab().view(s)).run->path(Interpolation::Slerp).lengthDeg.value(), 20.0,
+              1e-6);
 }
 
 TEST(InterpolatePlay, RunsTheTimeAtWallClockSpeedAndStopsAtB) {

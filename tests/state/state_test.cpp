@@ -14,6 +14,7 @@
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/state_file.hpp"
+#include "rotation_input/rotation_input.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal {
@@ -255,16 +256,16 @@ TEST(StateJson, EveryValidStateSavesAndLoadsBackTheSame) {
   for (int i = 0; i < 20000; ++i) {
     AppState s;
     s.lab = random() % 2 ? "gunner" : "gimbal";
-    s.section<GunnerState>().azimuthDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GunnerState>().azimuthDeg = angle(rotation_input::kMaxAngleDegrees);
     s.section<GunnerState>().elevationDeg = angle(90);
     s.section<GunnerState>().target.show = random() % 2;
-    s.section<GunnerState>().target.azimuthDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GunnerState>().target.azimuthDeg = angle(rotation_input::kMaxAngleDegrees);
     s.section<GunnerState>().target.elevationDeg = angle(90);
     s.section<GimbalState>().sequence =
         *EulerSequence::parse(sequences[random() % sequences.size()]);
-    s.section<GimbalState>().alphaDeg = angle(json_fields::kMaxAngleDegrees);
-    s.section<GimbalState>().betaDeg = angle(json_fields::kMaxAngleDegrees);
-    s.section<GimbalState>().gammaDeg = angle(json_fields::kMaxAngleDegrees);
+    s.section<GimbalState>().alphaDeg = angle(rotation_input::kMaxAngleDegrees);
+    s.section<GimbalState>().betaDeg = angle(rotation_input::kMaxAngleDegrees);
+    s.section<GimbalState>().gammaDeg = angle(rotation_input::kMaxAngleDegrees);
     s.section<GimbalState>().passive = random() % 2;
     if (random() % 3) {
       scene::Camera c;
@@ -328,8 +329,10 @@ TEST(Printable, EscapesControlCharactersAndCutsAtACharacterBoundary) {
   EXPECT_EQ(printable("a\nb\rc\td\x1b[0m\x7f"), "a\\nb\\rc\\td\\x1b[0m\\x7f");
   EXPECT_EQ(printable("nel\xc2\x85 ls\xe2\x80\xa8"), "nel\\u0085 ls\\u2028");
   EXPECT_EQ(printable(std::string("nul\0end", 7)), "nul\\x00end");
-  // A lead byte without its continuation does not swallow the newline after it.
-  EXPECT_EQ(printable("\xc2\n"), "\xc2\\n");
+  // A lead byte without its continuation is shown by its value and does not swallow the
+  // newline after it; so is any byte that is not UTF-8.
+  EXPECT_EQ(printable("\xc2\n"), "\\xc2\\n");
+  EXPECT_EQ(printable("gun\xff"), "gun\\xff");
   EXPECT_EQ(printable("abcdefghij", 8), "abcde...");
   EXPECT_EQ(printable("abcdefgh", 8), "abcdefgh");
   EXPECT_EQ(printable("αβγδε", 8), "αβ...");           // never half a character
@@ -337,7 +340,20 @@ TEST(Printable, EscapesControlCharactersAndCutsAtACharacterBoundary) {
   const std::string once = printable("x\ny\u2028z" + std::string(5000, 'w'));
   EXPECT_EQ(printable(once), once);
   EXPECT_LE(once.size(), kMessageBytes);
-  EXPECT_EQ(quoteValue(std::string(200, 'k')).size(), kQuotedValueBytes + 2);
+  EXPECT_EQ(quoteValue(std::string(200, 'k')),
+            "'" + std::string(kQuotedValueBytes - 3, 'k') + "...' (cut from 200 bytes)");
+  EXPECT_EQ(quoteValue(std::string(kQuotedValueBytes, 'k')),
+            "'" + std::string(kQuotedValueBytes, 'k') + "'");
+}
+
+// Issue 20, item 5: an axis of any nonzero length is an axis (its norm, 1e-200, underflows
+// when squared; the state file compares it with zero instead).
+TEST(StateJson, AnAxisOfAnyNonzeroLengthIsAccepted) {
+  EXPECT_EQ(errorOf(R"({"control": {"start": {"axis": [1e-200, 0, 0], "angle": 10}}})"), "");
+  EXPECT_EQ(errorOf(R"({"control": {"desired": {"axis": [0, 0, 1e300], "angle": 10}}})"), "");
+  EXPECT_NE(errorOf(R"({"control": {"start": {"axis": [0, 0, 0], "angle": 10}}})")
+                .find("control.start.axis must be nonzero"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -5,20 +5,13 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include "imgui_context.hpp"
+
 namespace gimbal::test {
 
 class BareImGui : public ::testing::Test {
  protected:
-  void SetUp() override {
-    context_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1280, 720);
-    io.DeltaTime = 1.0f / 60;
-    io.IniFilename = nullptr;
-    unsigned char* pixels;
-    int w, h;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  }
+  void SetUp() override { context_ = createBareImGui(); }
   void TearDown() override { ImGui::DestroyContext(context_); }
 
  private:

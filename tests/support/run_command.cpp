@@ -22,7 +22,8 @@ struct Pipe {
 
 }  // namespace
 
-CommandResult runCommand(const std::string& program, const std::vector<std::string>& args) {
+CommandResult runCommand(const std::string& program, const std::vector<std::string>& args,
+                         const StandardOutput& output) {
   Pipe out, err;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -32,6 +33,17 @@ CommandResult runCommand(const std::string& program, const std::vector<std::stri
   for (const Pipe* p : {&out, &err}) {
     posix_spawn_file_actions_addclose(&actions, p->fd[0]);
     posix_spawn_file_actions_addclose(&actions, p->fd[1]);
+  }
+  // After the pipe's dup2, so that this replaces it; the parent then reads nothing.
+  switch (output.kind) {
+    case StandardOutput::Kind::kCaptured:
+      break;
+    case StandardOutput::Kind::kFile:
+      posix_spawn_file_actions_addopen(&actions, 1, output.path.c_str(), O_WRONLY, 0);
+      break;
+    case StandardOutput::Kind::kClosed:
+      posix_spawn_file_actions_addclose(&actions, 1);
+      break;
   }
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

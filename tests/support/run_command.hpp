@@ -12,7 +12,15 @@ struct CommandResult {
   std::string err;
 };
 
+// Where the child's standard output goes: captured into CommandResult::out (the default),
+// into the file at `path` (opened for writing, not truncated), or nowhere: closed, as `>&-`.
+struct StandardOutput {
+  enum class Kind { kCaptured, kFile, kClosed } kind = Kind::kCaptured;
+  std::string path;
+};
+
 // Runs `program` with `args` (no shell involved), with an empty standard input.
-CommandResult runCommand(const std::string& program, const std::vector<std::string>& args);
+CommandResult runCommand(const std::string& program, const std::vector<std::string>& args,
+                         const StandardOutput& output = {});
 
 }  // namespace gimbal::test

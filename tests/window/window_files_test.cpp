@@ -95,7 +95,8 @@ TEST_F(WindowX11Files, HostileStateFilesOnCtrlOKeepTheWindowAndItsState) {
 
 // Issue 13, item 4: a layout.json with sizes of -100, 0 or 100000, wrong types, deep
 // nesting, a device or a FIFO never stops the window from opening. A valid size larger
-// than the monitor is cut to it.
+// than the monitor is cut to it. A layout that is a link to a device, or a FIFO, is not
+// replaced either (issue 20): the window says it could not save the layout.
 TEST_F(WindowX11Files, BadLayoutFilesNeverStopTheWindowFromOpening) {
   const std::string layout = path("config/gimbal-lab/layout.json");
   struct Case {
@@ -130,11 +131,20 @@ TEST_F(WindowX11Files, BadLayoutFilesNeverStopTheWindowFromOpening) {
     ASSERT_FALSE(windowId_.empty());
     quit(*app);
     const std::string err = app->err();
+    const bool special = c.name == "/dev/zero" || c.name == "fifo";
     if (c.warns) {
       EXPECT_EQ(err.rfind("gimbal-lab: ignoring the layout file " + layout + ": ", 0), 0u) << err;
-      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+      EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), special ? 2 : 1) << err;
     } else {
       EXPECT_EQ(err, "");
+    }
+    if (special) {
+      EXPECT_NE(err.find("gimbal-lab: could not save the layout: cannot write " + layout +
+                         ": not a regular file\n"),
+                std::string::npos)
+          << err;
+      EXPECT_TRUE(c.name == "fifo" ? fs::is_fifo(layout) : fs::is_symlink(layout));
+      continue;
     }
     // The window saved the size it had: within the 1920x1080 screen, and a valid layout.
     const std::string saved = test::readText(layout);

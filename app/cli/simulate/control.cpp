@@ -63,11 +63,20 @@ void runControl(const ControlOptions& opt) {
   start.q = readAttitude("--start", opt.start);
   if (!opt.startRates.empty()) start.omega = vector3(opt.startRates);
   const Timing timing = readTiming(opt.run);
+  const double longest = longestStableStep(body, controller, start);
+  if (timing.h > longest) {
+    throw UsageError("--step " + opt.run.step + " is too long for this body and these gains: " +
+                     "RK4 needs h·λ_max <= " + numberText(kRk4StableProduct) +
+                     ", λ_max = " + formatMeasure(fastestClosedLoopRate(body, controller, start)) +
+                     " 1/s (docs/math.md §5); the longest step that works is " +
+                     formatMeasure(longest) + " s");
+  }
 
   SampleWriter writer(opt.run.json);
   AttitudeSimulation sim(body, controller, start, timing.h);
   for (long n = 0; n <= timing.steps; ++n) {
     if (n > 0) sim.step();
+    if (!sim.sample().finite()) throw RuntimeFailure(notFinite(sim.sample().t));
     if (isPrinted(n, timing)) writer.write(controlRow(sim.sample()));
   }
   const SimulationSample& last = sim.sample();

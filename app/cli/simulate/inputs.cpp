@@ -3,6 +3,7 @@
 #include "cli/errors.hpp"
 #include "cli/numbers.hpp"
 #include "rotation_input/rotation_input.hpp"
+#include "text/number_text.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
@@ -26,6 +27,14 @@ EulerSequence readSequence(const std::string& name) {
   }
 }
 
+void checkAngles(const std::string& option, std::initializer_list<double> degrees) {
+  try {
+    for (double d : degrees) rotation_input::checkAngleDegrees(d);
+  } catch (const rotation_input::InputError& e) {
+    throw UsageError(option + ": every angle " + e.what());
+  }
+}
+
 std::vector<std::string> kindNumbers(const std::string& option,
                                      const std::vector<std::string>& tokens, std::size_t count) {
   const std::vector<std::string> texts(tokens.begin() + 1, tokens.end());
@@ -38,7 +47,9 @@ std::vector<std::string> kindNumbers(const std::string& option,
 
 EulerAttitude readEuler(const std::string& option, const std::vector<std::string>& tokens) {
   const EulerSequence seq = readSequence(tokens[0].substr(6));
-  return {seq, vector3(kindNumbers(option, tokens, 3)) * deg2rad(1.0)};
+  const Eigen::Vector3d degrees = vector3(kindNumbers(option, tokens, 3));
+  checkAngles(option, {degrees[0], degrees[1], degrees[2]});
+  return {seq, degrees * deg2rad(1.0)};
 }
 
 EulerParams readAttitude(const std::string& option, const std::vector<std::string>& tokens) {
@@ -46,6 +57,7 @@ EulerParams readAttitude(const std::string& option, const std::vector<std::strin
   try {
     if (kind == "axis-angle") {
       const std::vector<double> v = parseNumbers(kindNumbers(option, tokens, 4));
+      checkAngles(option, {v[3]});
       return rotation_input::readAxisAngle(Eigen::Vector3d(v[0], v[1], v[2]), deg2rad(v[3]));
     }
     if (kind == "quaternion") {
@@ -64,6 +76,11 @@ EulerParams readAttitude(const std::string& option, const std::vector<std::strin
   }
   throw UsageError(option + ": unknown kind " + quoteValue(kind) +
                    "; valid: axis-angle X Y Z DEG, quaternion E1 E2 E3 E4, euler:SEQ A B C");
+}
+
+std::string notFinite(double t) {
+  return "the run stopped at t = " + numberText(t) +
+         " s: its numbers are no longer finite (the step is unstable; try a shorter --step)";
 }
 
 std::vector<double> positiveNumbers(const std::string& option,

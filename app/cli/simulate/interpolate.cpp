@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct InterpolateOptions {
   bool json = false;
 };
 
+std::optional<double> degrees(const std::optional<double>& radians) {
+  return radians ? std::optional<double>(rad2deg(*radians)) : std::nullopt;
+}
+
 EulerAttitude readEulerEnd(const std::string& option, const std::vector<std::string>& tokens) {
   if (!isEulerKind(tokens[0])) {
     throw UsageError(option + ": unknown kind '" + tokens[0] + "'; valid: euler:SEQ A B C");
@@ -55,7 +60,8 @@ void runInterpolate(const InterpolateOptions& opt) {
       static_cast<int>(std::max(2L, (kLengthIntervals + segments - 1) / segments));
 
   SampleWriter writer(opt.json);
-  std::array<double, 3> length{};
+  // None for nlerp from where its path is undefined on (core/interpolation.hpp).
+  std::array<std::optional<double>, 3> length{0.0, 0.0, 0.0};
   for (long i = 0; i <= segments; ++i) {
     const double s = static_cast<double>(i) / static_cast<double>(segments);
     Row row;
@@ -65,19 +71,23 @@ void runInterpolate(const InterpolateOptions& opt) {
     }
     for (Interpolation m : kInterpolations) {
       const auto k = static_cast<std::size_t>(m);
-      if (i > 0)
-        length[k] += pathLength(m, ends, static_cast<double>(i - 1) / segments, s, intervals);
-      row.number("omega_" + std::string(toString(m)) + "_deg", rad2deg(angularSpeed(m, ends, s)));
+      if (i > 0 && length[k]) {
+        const std::optional<double> step =
+            pathLength(m, ends, static_cast<double>(i - 1) / segments, s, intervals);
+        length[k] = step ? std::optional<double>(*length[k] + *step) : std::nullopt;
+      }
+      row.number("omega_" + std::string(toString(m)) + "_deg", degrees(angularSpeed(m, ends, s)));
       row.number("to_go_" + std::string(toString(m)) + "_deg",
                  rad2deg(angleBetween(interpolate(m, ends, s), b)));
-      row.number("length_" + std::string(toString(m)) + "_deg", rad2deg(length[k]));
+      row.number("length_" + std::string(toString(m)) + "_deg", degrees(length[k]));
     }
     writer.write(row);
   }
   const QuaternionEnds q = quaternionEnds(ends);
   nlohmann::ordered_json lengths;
   for (Interpolation m : kInterpolations) {
-    lengths[std::string(toString(m))] = rad2deg(length[static_cast<std::size_t>(m)]);
+    const std::optional<double> deg = degrees(length[static_cast<std::size_t>(m)]);
+    lengths[std::string(toString(m))] = deg ? nlohmann::ordered_json(*deg) : nullptr;
   }
   writer.finish({{"shortest_deg", rad2deg(angleBetween(q.a, q.b))},
                  {"flipped", q.flipped},
@@ -97,7 +107,8 @@ void addInterpolateCommand(CLI::App* simulate) {
       ->expected(4)
       ->required();
   cmd->add_option("--samples", opt->samples, "N: samples from s = 0 to 1, both ends included")
-      ->required();
+      ->required()
+      ->check(wholeNumber<long>());
   cmd->add_flag("--long-way", opt->longWay,
                 "do not flip q_B to q_A's hemisphere: slerp and nlerp may go the long way");
   addFormatOptions(cmd, opt->csv, opt->json);
@@ -110,6 +121,9 @@ void addInterpolateCommand(CLI::App* simulate) {
   to_go_*_deg             the angle from the path's attitude to B, degrees in [0, 180]
   length_*_deg            the angle turned so far, the integral of |ω|; the last row's is the
                           path's length
+Where nlerp's straight line passes through the zero quaternion (q_B = -q_A, the long way
+from an attitude to itself, at s = 0.5) it is undefined: its omega there and its length from
+there on are empty cells (null in JSON).
 JSON ends with "summary": {"shortest_deg", "flipped", "length_deg": {"euler", "slerp", "nlerp"}}.
 
 EXAMPLE

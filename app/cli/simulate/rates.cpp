@@ -9,6 +9,7 @@
 #include "cli/simulate/inputs.hpp"
 #include "cli/simulate/run_options.hpp"
 #include "cli/simulate/samples.hpp"
+#include "core/kinematics.hpp"
 #include "core/rate_comparison.hpp"
 
 namespace gimbal::cli::simulate {
@@ -45,14 +46,27 @@ void runRates(const RatesOptions& opt) {
   settings.sequence = readSequence(opt.start[0]);
   settings.startAngles =
       vector3(std::vector<std::string>(opt.start.begin() + 1, opt.start.end())) * toRad;
+  const Eigen::Vector3d startDeg = settings.startAngles / deg2rad(1.0);
+  checkAngles("--start", {startDeg[0], startDeg[1], startDeg[2]});
   const Timing timing = readTiming(opt.run);
   settings.step = timing.h;
+  const double longest = longestStableStep(settings.omega);
+  if (timing.h > longest) {
+    throw UsageError("--step " + opt.run.step +
+                     " is too long for |ω| = " + formatMeasure(settings.omega.norm() / toRad) +
+                     (opt.radians ? " rad/s" : " °/s") +
+                     ": RK4 on eq. 9 needs h·|ω|/2 <= " + numberText(kRk4StableProduct) +
+                     " (docs/math.md §4); the longest step that works is " +
+                     formatMeasure(longest) + " s");
+  }
 
   SampleWriter writer(opt.run.json);
   RateStepper stepper(settings);
   for (long n = 0; n <= timing.steps; ++n) {
     if (n > 0) stepper.step();
-    if (isPrinted(n, timing)) writer.write(rateRow(stepper.sample(), opt.radians));
+    const RateSample sample = stepper.sample();
+    if (!sample.finite()) throw RuntimeFailure(notFinite(sample.t));
+    if (isPrinted(n, timing)) writer.write(rateRow(sample, opt.radians));
   }
   writer.finish();
 }

@@ -23,8 +23,8 @@ void addFormatOptions(CLI::App* cmd, bool& csv, bool& json) {
 void addRunOptions(CLI::App* cmd, RunOptions& run) {
   cmd->add_option("--step", run.step, "the time step h, seconds (> 0)")->required();
   cmd->add_option("--duration", run.duration, "the time T to simulate, seconds (> 0)")->required();
-  cmd->add_option("--every", run.every,
-                  "print every Nth step (default 1); the last is printed too");
+  cmd->add_option("--every", run.every, "print every Nth step (default 1); the last is printed too")
+      ->check(wholeNumber<long>());
   addFormatOptions(cmd, run.csv, run.json);
 }
 
@@ -36,7 +36,7 @@ Timing readTiming(const RunOptions& run) {
   if (run.every < 1) throw UsageError("--every must be >= 1, got " + std::to_string(run.every));
   const double steps = stepCount(h, duration);
   if (steps > kMaxSteps) {
-    throw UsageError("--duration / --step is " + exactText(steps) +
+    throw UsageError("--duration / --step is " + numberText(steps) +
                      " steps; at most 10000000 are allowed");
   }
   return {h, static_cast<long>(steps), run.every};

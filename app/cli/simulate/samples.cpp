@@ -1,7 +1,8 @@
 #include "cli/simulate/samples.hpp"
 
 #include <charconv>
-#include <iostream>
+
+#include "cli/output.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
@@ -22,19 +23,20 @@ std::string exactText(double v) {
 
 void SampleWriter::write(const Row& row) {
   if (json_) {
-    std::cout << (first_ ? "{\"samples\":[\n" : ",\n") << row.json().dump();
+    print(first_ ? "{\"samples\":[\n" : ",\n");
+    print(row.json().dump());
   } else {
-    if (first_) std::cout << joined(row.columns()) << '\n';
-    std::cout << joined(row.cells()) << '\n';
+    if (first_) print(joined(row.columns()) + '\n');
+    print(joined(row.cells()) + '\n');
   }
   first_ = false;
 }
 
 void SampleWriter::finish(const nlohmann::ordered_json& summary) {
   if (!json_) return;
-  std::cout << "\n]";
-  if (!summary.is_null()) std::cout << ",\"summary\":" << summary.dump();
-  std::cout << "}\n";
+  print("\n]");
+  if (!summary.is_null()) print(",\"summary\":" + summary.dump());
+  print("}\n");
 }
 
 }  // namespace gimbal::cli::simulate

@@ -11,7 +11,7 @@
 namespace gimbal::cli::simulate {
 
 // The shortest text that reads back as the same double, so that tests can compare with the
-// library bit for bit.
+// library bit for bit (to_chars: fast enough for millions of cells).
 std::string exactText(double v);
 
 // One sample as CSV cells and as a JSON object at once, so that both forms hold the same
@@ -23,6 +23,12 @@ class Row {
     columns_.push_back(name);
     cells_.push_back(exactText(v));
     json_[name] = v;
+  }
+  // An absent number is an empty cell in CSV and null in JSON.
+  void number(const std::string& name, const std::optional<double>& v) {
+    columns_.push_back(name);
+    cells_.push_back(v ? exactText(*v) : "");
+    json_[name] = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
   }
   void flag(const std::string& name, bool v) {
     columns_.push_back(name);

@@ -10,6 +10,7 @@
 #include "labs/control/control_scene.hpp"
 #include "labs/control/control_state.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::labs::control {
 
@@ -19,13 +20,6 @@ using namespace json_fields;
 
 // The ',' and '.' keys step the time shown by this much.
 constexpr double kTimeKeyStep = 0.5;
-
-// "0.1", "300000": as typed, for messages.
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
 
 void readAttitude(const Json& j, const std::string& where, AxisAngleDeg& out) {
   checkKeys(j, "\"" + where + "\"", {"axis", "angle"});
@@ -65,8 +59,9 @@ void requirePositive(double v, const char* what) {
 
 void validateAttitude(const AxisAngleDeg& a, const std::string& where) {
   requireFinite(a.axis, (where + ".axis").c_str());
-  if (a.axis.norm() == 0.0) throw StateError(where + ".axis must be nonzero");
-  if (!std::isfinite(a.angleDeg)) throw StateError(where + ".angle must be finite");
+  // Compared, not measured: the norm of (1e-200, 0, 0) underflows to 0.
+  if (a.axis.cwiseAbs().maxCoeff() == 0.0) throw StateError(where + ".axis must be nonzero");
+  checkAngle(a.angleDeg, where + ".angle");
 }
 
 }  // namespace
@@ -124,6 +119,11 @@ void ControlLab::validate(const AppState& state) const {
   requireFinite(s.startRates, "control.start_rates");
   validateAttitude(s.desired, "control.desired");
   requireWithin(s.h, kMinStep, kMaxStep, "control.h", " s");
+  if (const double longest = longestStableStep(s); !(s.h <= longest)) {
+    throw StateError("control.h = " + numberText(s.h) +
+                     " s is too long for this body and these gains: RK4 is stable up to " +
+                     numberText(longest) + " s here (docs/math.md §5)");
+  }
   requireWithin(s.duration, s.h, kMaxDuration, "control.duration", " s");
   const double steps = stepCount(s.h, s.duration);
   if (steps > kMaxSteps) {

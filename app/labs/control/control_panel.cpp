@@ -145,8 +145,11 @@ void drawControls(ControlState& s, Widgets& widgets) {
   widgets.triple("start ω rad/s", "start-rates", s.startRates.data(), -1.0, 1.0, "%.2f");
   axisSliders("desired axis", "desired-axis", s.desired.axis, widgets);
   widgets.angle("desired angle", "desired-angle", s.desired.angleDeg, -360.0, 360.0);
-  // The run stays within kMaxSteps: each of h and the duration limits the other's range.
-  widgets.number("h", "h", s.h, std::max(kMinStep, s.duration / kMaxSteps), kMaxStep, "%.4f s",
+  // The run stays within kMaxSteps: each of h and the duration limits the other's range. A
+  // stiffer body or larger gains shorten the longest stable step, and h with it.
+  const double longestStep = std::min(kMaxStep, longestStableStep(s));
+  s.h = std::min(s.h, longestStep);
+  widgets.number("h", "h", s.h, std::max(kMinStep, s.duration / kMaxSteps), longestStep, "%.4f s",
                  logarithmic);
   widgets.number("run", "duration", s.duration, 1.0, std::min(kMaxDuration, s.h * kMaxSteps),
                  "%.0f s");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "labs/control/control_state.hpp"
 
@@ -50,6 +51,15 @@ RigidBody bodyOf(const ControlState& s) {
 }
 
 AttitudeState startOf(const ControlState& s) { return {attitudeOf(s.start), s.startRates}; }
+
+double longestStableStep(const ControlState& s) {
+  double longest = std::numeric_limits<double>::infinity();
+  for (ControlLaw law : {ControlLaw::Plain, ControlLaw::SignEta}) {
+    longest =
+        std::min(longest, gimbal::longestStableStep(bodyOf(s), controllerOf(s, law), startOf(s)));
+  }
+  return longest;
+}
 
 RemainingTurn remainingTurn(const AttitudeController& c, const EulerParams& qe) {
   const double sign = targetEta(c, qe);

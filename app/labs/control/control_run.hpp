@@ -27,6 +27,9 @@ AttitudeController controllerOf(const ControlState& s, ControlLaw law);
 RigidBody bodyOf(const ControlState& s);
 AttitudeState startOf(const ControlState& s);
 EulerParams attitudeOf(const AxisAngleDeg& a);
+// The longest step that keeps RK4 stable for the state's body, gains and start under either
+// law (the comparison runs both): core's longestStableStep.
+double longestStableStep(const ControlState& s);
 
 // The turn that is left to go: the rotation of targetEta·q_e, which the law drives to the
 // identity. Its axis is the same in the body and the desired frame; its angle is in

@@ -8,6 +8,7 @@
 #include "labs/interpolate/interpolate_scene.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::labs::interpolate {
 
@@ -97,7 +98,8 @@ void InterpolateLab::validate(const AppState& state) const {
     throw StateError("interpolate.duration must be within [0.5, 60] s");
   }
   if (!(s.time >= 0.0 && s.time <= s.duration)) {
-    throw StateError("interpolate.time must be within [0, interpolate.duration]");
+    throw StateError("interpolate.time must be within [0, interpolate.duration], got " +
+                     numberText(s.time));
   }
 }
 

@@ -19,8 +19,13 @@ InterpolateState& presetAt(AppState& s, const char* preset) {
 
 void lengthLine(const InterpolationRun& run, Interpolation method) {
   const PathSeries& p = run.path(method);
+  if (!p.lengthDeg) {
+    wrapped(panelColor(method), "%s: undefined, its straight line passes through 0.",
+            methodName(method));
+    return;
+  }
   wrapped(panelColor(method), "%s: the body turns %.1f° in all; |ω| at most %.3g of its mean.",
-          methodName(method), p.lengthDeg, p.maxSpeedDeg / p.meanSpeedDeg);
+          methodName(method), *p.lengthDeg, p.maxSpeedDeg / p.meanSpeedDeg);
 }
 
 void nearLockAnswer(const InterpolateModel& m) {
@@ -55,7 +60,7 @@ void longWayAnswer(const InterpolateModel& m) {
           "The still-to-go plot shows the detour: slerp's angle to B rises to 180° before it "
           "falls. Press W to flip q_B. (The Euler angles go from 170° to −170° through 0°: "
           "they take the long way too, %.1f°, and no flip can help them.)",
-          run.path(Interpolation::EulerLinear).lengthDeg);
+          *run.path(Interpolation::EulerLinear).lengthDeg);
 }
 
 }  // namespace

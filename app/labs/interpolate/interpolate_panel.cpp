@@ -1,6 +1,8 @@
 #include "labs/interpolate/interpolate_panel.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 
 #include "labs/interpolate/interpolate_scene.hpp"
 #include "labs/interpolate/interpolate_state.hpp"
@@ -38,12 +40,20 @@ std::vector<PlotSeries> shownSeries(const InterpolateModel& m,
 // One row of the table: the path's length, |ω| now, the largest over the mean, still to go.
 void pathRow(const InterpolateModel& m, Interpolation method) {
   const PathSeries& p = m.run->path(method);
-  const double now = rad2deg(angularSpeed(method, m.run->ends(), m.s)) / m.state.duration;
+  const std::optional<double> now = angularSpeed(method, m.run->ends(), m.s);
   ImGui::TextColored(panelColor(method), "%-6s", methodName(method));
   ImGui::SameLine(90 * uiUnit());
+  // Where nlerp is undefined (through the zero quaternion) its numbers are "undef", and the
+  // line below the table says why.
+  char length[32] = "  undef ", speed[32] = "  undef   ", ratio[32] = "  undef";
+  if (p.lengthDeg) std::snprintf(length, sizeof length, "%7.1f°", *p.lengthDeg);
+  if (now) std::snprintf(speed, sizeof speed, "%7.1f°/s", rad2deg(*now) / m.state.duration);
+  if (p.lengthDeg) {
+    std::snprintf(ratio, sizeof ratio, "%6.3f",
+                  p.meanSpeedDeg > 0.0 ? p.maxSpeedDeg / p.meanSpeedDeg : 1.0);
+  }
   ImGui::Text(
-      "%7.1f°  %7.1f°/s  %6.3f  %6.1f°", p.lengthDeg, now,
-      p.meanSpeedDeg > 0.0 ? p.maxSpeedDeg / p.meanSpeedDeg : 1.0,
+      "%s  %s  %s  %6.1f°", length, speed, ratio,
       rad2deg(angleBetween(m.at(method), fromEuler(m.run->ends().sequence, m.run->ends().to))));
 }
 
@@ -82,6 +92,10 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
     ImGui::SameLine(90 * uiUnit());
     ImGui::TextColored(kDim, " length     |ω| now   max/mean  to go");
     for (Interpolation method : kInterpolations) pathRow(m, method);
+    if (shows(m.state.show, Interpolation::Nlerp) && !m.run->path(Interpolation::Nlerp).lengthDeg) {
+      ImGui::TextColored(kBad, "nlerp is undefined at s = 0.5: its straight line passes");
+      ImGui::TextColored(kBad, "through the zero quaternion (q_B = −q_A)");
+    }
   }
   ImGui::Separator();
   plot(timePlot("|ω|, °/s", m), m.run->time(), shownSeries(m, &PathSeries::speedDeg));

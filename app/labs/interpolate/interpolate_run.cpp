@@ -1,6 +1,7 @@
 #include "labs/interpolate/interpolate_run.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "labs/interpolate/interpolate_state.hpp"
 
@@ -54,12 +55,16 @@ InterpolationRun::InterpolationRun(const InterpolateState& state)
     for (int i = 0; i <= kSamples; ++i) {
       const double s = static_cast<double>(i) / kSamples;
       p.q.push_back(gimbal::interpolate(method, ends_, s));
-      p.speedDeg.push_back(rad2deg(angularSpeed(method, ends_, s)) / duration_);
+      const std::optional<double> speed = angularSpeed(method, ends_, s);
+      p.speedDeg.push_back(speed ? rad2deg(*speed) / duration_
+                                 : std::numeric_limits<double>::quiet_NaN());
+      if (speed) p.maxSpeedDeg = std::max(p.maxSpeedDeg, p.speedDeg.back());
       p.toGoDeg.push_back(rad2deg(angleBetween(p.q.back(), b)));
     }
-    p.lengthDeg = rad2deg(pathLength(method, ends_));
-    p.maxSpeedDeg = *std::max_element(p.speedDeg.begin(), p.speedDeg.end());
-    p.meanSpeedDeg = p.lengthDeg / duration_;
+    if (const std::optional<double> length = pathLength(method, ends_)) {
+      p.lengthDeg = rad2deg(*length);
+      p.meanSpeedDeg = *p.lengthDeg / duration_;
+    }
   }
 }
 

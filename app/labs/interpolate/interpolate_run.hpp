@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/interpolation.hpp"
@@ -26,12 +27,15 @@ bool shows(InterpolationShow show, Interpolation method);
 
 struct PathSeries {
   Interpolation method;
-  std::vector<EulerParams> q;    // at each sample
-  std::vector<double> speedDeg;  // |ω|, °/s over the state's duration
-  std::vector<double> toGoDeg;   // the angle from the attitude to B
-  double lengthDeg = 0.0;        // ∫|ω|: the angle the body turns along the path
-  double maxSpeedDeg = 0.0;      // the largest |ω| of the samples, °/s
-  double meanSpeedDeg = 0.0;     // length / duration
+  std::vector<EulerParams> q;  // at each sample
+  // |ω|, °/s over the state's duration; NaN where the path is undefined (nlerp through the
+  // zero quaternion), which the plot leaves as a gap.
+  std::vector<double> speedDeg;
+  std::vector<double> toGoDeg;  // the angle from the attitude to B
+  // ∫|ω|: the angle the body turns along the path; none if the path is undefined somewhere.
+  std::optional<double> lengthDeg;
+  double maxSpeedDeg = 0.0;   // the largest |ω| of the samples where it is defined, °/s
+  double meanSpeedDeg = 0.0;  // length / duration (0 without a length)
 };
 
 class InterpolationRun {

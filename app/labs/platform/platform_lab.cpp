@@ -8,6 +8,7 @@
 #include "labs/platform/platform_scene.hpp"
 #include "labs/platform/platform_state.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::labs::platform {
 
@@ -83,7 +84,8 @@ void PlatformLab::validate(const AppState& state) const {
     throw StateError("platform.duration must be within [1, 120] s");
   }
   if (!(s.time >= 0.0 && s.time <= s.duration)) {
-    throw StateError("platform.time must be within [0, platform.duration]");
+    throw StateError("platform.time must be within [0, platform.duration], got " +
+                     numberText(s.time));
   }
 }
 

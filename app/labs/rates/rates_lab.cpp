@@ -10,6 +10,7 @@
 #include "labs/rates/rates_state.hpp"
 #include "scene/euler_gimbal.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -69,9 +70,8 @@ nlohmann::ordered_json RatesLab::writeSection(const AppState& state) const {
 
 void RatesLab::validate(const AppState& state) const {
   const RatesState& s = state.section<RatesState>();
-  if (!s.omegaDegPerS.allFinite() || !s.startDeg.allFinite()) {
-    throw StateError("rates.omega and rates.start must be finite");
-  }
+  if (!s.omegaDegPerS.allFinite()) throw StateError("rates.omega must be finite");
+  for (double angle : s.startDeg) checkAngle(angle, "rates.start");
   if (s.omegaDegPerS.cwiseAbs().maxCoeff() > kMaxRateDegPerS) {
     throw StateError("rates.omega must be within ±360 °/s");
   }
@@ -85,7 +85,7 @@ void RatesLab::validate(const AppState& state) const {
     throw StateError("rates.duration / rates.step must be at most 120000 steps");
   }
   if (!(s.time >= 0.0 && s.time <= s.duration)) {
-    throw StateError("rates.time must be within [0, rates.duration]");
+    throw StateError("rates.time must be within [0, rates.duration], got " + numberText(s.time));
   }
   if (!(s.speed >= kMinSpeed && s.speed <= kMaxSpeed)) {
     throw StateError("rates.speed must be within [0.1, 10]");
