@@ -115,7 +115,7 @@ sanitize: deps $(ASAN_DIR)/CMakeCache.txt
 # ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
 # leak or a timeout fails; the input that did it is written to $(ASAN_DIR)/fuzz/findings/.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := convert state labs layout core
+FUZZ_TARGETS := convert commands state labs layout core
 FUZZ_OUT := $(ASAN_DIR)/fuzz
 fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers

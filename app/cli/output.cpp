@@ -52,4 +52,10 @@ void flushOutput() {
   text.clear();
 }
 
+std::string takePendingOutput() {
+  std::string text;
+  text.swap(waiting());
+  return text;
+}
+
 }  // namespace gimbal::cli

@@ -4,6 +4,7 @@
 // and a cut file.
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace gimbal::cli {
@@ -19,5 +20,9 @@ void print(std::string_view text);
 
 // Writes what waits. Throws RuntimeFailure when a write fails.
 void flushOutput();
+
+// What waits, taken instead of written: how the fuzzers read a command's output without a
+// file descriptor (a command's output under 16 KiB waits until main flushes it).
+std::string takePendingOutput();
 
 }  // namespace gimbal::cli

@@ -3,6 +3,8 @@
 // CSV or JSON samples.
 #pragma once
 
+#include "cli/command_mode.hpp"
+
 namespace CLI {
 class App;
 }
@@ -12,6 +14,6 @@ namespace gimbal::cli {
 // Registers the `simulate` subcommand and its `rates`, `control`, `interpolate`
 // and `platform` subcommands on `app`. They throw UsageError on bad input, before anything is
 // printed.
-void addSimulateCommand(CLI::App& app);
+void addSimulateCommand(CLI::App& app, CommandMode mode = CommandMode::kRun);
 
 }  // namespace gimbal::cli

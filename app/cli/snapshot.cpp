@@ -220,7 +220,8 @@ class Snapshotter {
   bool highContrast_;
 };
 
-void runSnapshot(const SnapshotOptions& opt) {
+void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
+  if (opt.listPresets && mode == CommandMode::kCheckOnly) return;
   if (opt.listPresets) {
     for (const auto& name : presetNames()) print(name + '\n');
     return;
@@ -248,6 +249,7 @@ void runSnapshot(const SnapshotOptions& opt) {
         throw UsageError("--sweep " + sweep->parameter + " = " + numberText(v) + ": " + e.what());
       }
     }
+    if (mode == CommandMode::kCheckOnly) return;  // before the directory is made
     std::error_code ec;
     std::filesystem::create_directories(opt.output, ec);
     if (ec) throw UsageError("cannot create directory " + opt.output + ": " + ec.message());
@@ -255,6 +257,7 @@ void runSnapshot(const SnapshotOptions& opt) {
   } else {
     checkOutput(opt.output);
   }
+  if (mode == CommandMode::kCheckOnly) return;
 
   Snapshotter snapshotter(backend, opt.highContrast);
   if (!sweep) {
@@ -281,7 +284,7 @@ void runSnapshot(const SnapshotOptions& opt) {
 
 }  // namespace
 
-void addSnapshotCommand(CLI::App& app) {
+void addSnapshotCommand(CLI::App& app, CommandMode mode) {
   auto opt = std::make_shared<SnapshotOptions>();
   CLI::App* cmd = app.add_subcommand(
       "snapshot", "Render a scene headlessly (OSMesa or EGL) to PNG, or a numbered PNG series.");
@@ -317,7 +320,7 @@ EXAMPLES
   gimbal-lab snapshot --preset gimbal-zyx-lock --euler ZYX 40 -90 15 -o minus90.png
   gimbal-lab snapshot --preset gunner-25 --sweep elevation:0:90:1 -o frames/
   gimbal-lab snapshot --preset control-unwinding --sweep time:0:30:0.25 -o run/)");
-  cmd->callback([opt] { runSnapshot(*opt); });
+  cmd->callback([opt, mode] { runSnapshot(*opt, mode); });
 }
 
 }  // namespace gimbal::cli

@@ -1,6 +1,8 @@
 // `gimbal-lab snapshot`: headless PNG snapshots and sweeps.
 #pragma once
 
+#include "cli/command_mode.hpp"
+
 namespace CLI {
 class App;
 }
@@ -9,6 +11,6 @@ namespace gimbal::cli {
 
 // Registers the `snapshot` subcommand on `app`. It throws UsageError on bad input and
 // RuntimeFailure when no headless backend can render.
-void addSnapshotCommand(CLI::App& app);
+void addSnapshotCommand(CLI::App& app, CommandMode mode = CommandMode::kRun);
 
 }  // namespace gimbal::cli

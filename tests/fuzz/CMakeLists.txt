@@ -12,6 +12,8 @@ endfunction()
 
 # The convert command line, through the same CLI11 set-up as gimbal-lab's main.
 gimbal_fuzzer(convert LIBS gimbal_cli gimbal_text)
+# The simulate and snapshot command lines, checked and not run (CommandMode::kCheckOnly).
+gimbal_fuzzer(commands LIBS gimbal_cli gimbal_text)
 # The state file parser, and what it accepts saves and loads back.
 gimbal_fuzzer(state LIBS gimbal_labs)
 # Every lab's scene and panels for every state the parser accepts: only finite numbers.

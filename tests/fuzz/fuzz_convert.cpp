@@ -11,6 +11,7 @@
 
 #include "cli/convert.hpp"
 #include "cli/errors.hpp"
+#include "cli/output.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> args = {"gimbal-lab", "convert"};
@@ -27,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
 
-  std::ostringstream out, err;
-  std::streambuf* const oldOut = std::cout.rdbuf(out.rdbuf());
+  // The output waits in cli/output's buffer (it is small); its warnings go to std::cerr.
+  std::ostringstream err;
   std::streambuf* const oldErr = std::cerr.rdbuf(err.rdbuf());
   bool failed = false;
   {
@@ -44,8 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (std::string(e.what()).empty()) std::abort();
     }
   }
-  std::cout.rdbuf(oldOut);
   std::cerr.rdbuf(oldErr);
-  if (failed == out.str().empty()) return 0;
+  if (failed == gimbal::cli::takePendingOutput().empty()) return 0;
   std::abort();  // output and an error, or neither
 }

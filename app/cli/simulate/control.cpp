@@ -40,7 +40,7 @@ Row controlRow(const SimulationSample& s) {
   return row;
 }
 
-void runControl(const ControlOptions& opt) {
+void runControl(const ControlOptions& opt, CommandMode mode) {
   RigidBody body;
   const std::vector<double> inertia = positiveNumbers("--inertia", opt.inertia);
   body.inertia = Eigen::Vector3d(inertia[0], inertia[1], inertia[2]).asDiagonal();
@@ -72,6 +72,7 @@ void runControl(const ControlOptions& opt) {
                      formatMeasure(longest) + " s");
   }
 
+  if (mode == CommandMode::kCheckOnly) return;
   SampleWriter writer(opt.run.json);
   AttitudeSimulation sim(body, controller, start, timing.h);
   for (long n = 0; n <= timing.steps; ++n) {
@@ -87,7 +88,7 @@ void runControl(const ControlOptions& opt) {
 
 }  // namespace
 
-void addControlCommand(CLI::App* simulate) {
+void addControlCommand(CLI::App* simulate, CommandMode mode) {
   auto opt = std::make_shared<ControlOptions>();
   CLI::App* cmd = simulate->add_subcommand(
       "control", "Quaternion attitude control u = -K_d ω - k ε_e, with its Lyapunov function.");
@@ -129,7 +130,7 @@ EXAMPLE
   docs/math.md §5: 350° about z; the plain law unwinds through about 353°, sign-eta turns 10°:
     gimbal-lab simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle 0 0 1 350 \
         --law plain --step 0.01 --duration 40 --every 100 --json)");
-  cmd->callback([opt] { runControl(*opt); });
+  cmd->callback([opt, mode] { runControl(*opt, mode); });
 }
 
 }  // namespace gimbal::cli::simulate

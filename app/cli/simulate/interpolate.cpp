@@ -19,7 +19,7 @@ namespace gimbal::cli::simulate {
 namespace {
 
 // Samples are exact evaluations of closed forms; a million is far past any plot.
-constexpr long kMaxSamples = 1000000;
+constexpr long kMaxSamples = 100000;
 // Each path's length comes from at least this many Simpson intervals over the whole path.
 constexpr long kLengthIntervals = 1024;
 
@@ -43,7 +43,7 @@ EulerAttitude readEulerEnd(const std::string& option, const std::vector<std::str
   return readEuler(option, tokens);
 }
 
-void runInterpolate(const InterpolateOptions& opt) {
+void runInterpolate(const InterpolateOptions& opt, CommandMode mode) {
   const EulerAttitude from = readEulerEnd("--from", opt.from);
   const EulerAttitude to = readEulerEnd("--to", opt.to);
   if (from.sequence.name() != to.sequence.name()) {
@@ -51,7 +51,7 @@ void runInterpolate(const InterpolateOptions& opt) {
                      " and " + to.sequence.name() + "): the Euler path mixes the angles of one");
   }
   if (opt.samples < 2 || opt.samples > kMaxSamples) {
-    throw UsageError("--samples must be within [2, 1000000], got " + std::to_string(opt.samples));
+    throw UsageError("--samples must be within [2, 100000], got " + std::to_string(opt.samples));
   }
   const InterpolationEnds ends{from.sequence, from.angles, to.angles, !opt.longWay};
   const EulerParams b = fromEuler(ends.sequence, ends.to);
@@ -59,6 +59,7 @@ void runInterpolate(const InterpolateOptions& opt) {
   const int intervals =
       static_cast<int>(std::max(2L, (kLengthIntervals + segments - 1) / segments));
 
+  if (mode == CommandMode::kCheckOnly) return;
   SampleWriter writer(opt.json);
   // None for nlerp from where its path is undefined on (core/interpolation.hpp).
   std::array<std::optional<double>, 3> length{0.0, 0.0, 0.0};
@@ -96,7 +97,7 @@ void runInterpolate(const InterpolateOptions& opt) {
 
 }  // namespace
 
-void addInterpolateCommand(CLI::App* simulate) {
+void addInterpolateCommand(CLI::App* simulate, CommandMode mode) {
   auto opt = std::make_shared<InterpolateOptions>();
   CLI::App* cmd = simulate->add_subcommand(
       "interpolate", "From A to B three ways: linear in the Euler angles, slerp and nlerp.");
@@ -130,7 +131,7 @@ EXAMPLE
   Near lock: 20° apart, yet the Euler angles differ by 180° in α and γ:
     gimbal-lab simulate interpolate --from euler:ZYX 30 80 20 --to euler:ZYX -150 80 -160 \
         --samples 5)");
-  cmd->callback([opt] { runInterpolate(*opt); });
+  cmd->callback([opt, mode] { runInterpolate(*opt, mode); });
 }
 
 }  // namespace gimbal::cli::simulate

@@ -65,13 +65,14 @@ Row platformRow(const PlatformSample& s) {
   return row;
 }
 
-void runPlatform(const PlatformOptions& opt) {
+void runPlatform(const PlatformOptions& opt, CommandMode mode) {
   PlatformSettings settings = platformSettings(opt);
   const Timing timing = readTiming(opt.run);
   if (timing.h > kMaxPlatformStep) {
     throw UsageError("--step must be at most 0.1 s for the servo, got " + opt.run.step);
   }
   settings.step = timing.h;
+  if (mode == CommandMode::kCheckOnly) return;
   SampleWriter writer(opt.run.json);
   PlatformSimulation sim(settings);
   for (long n = 0; n <= timing.steps; ++n) {
@@ -83,7 +84,7 @@ void runPlatform(const PlatformOptions& opt) {
 
 }  // namespace
 
-void addPlatformCommand(CLI::App* simulate) {
+void addPlatformCommand(CLI::App* simulate, CommandMode mode) {
   auto opt = std::make_shared<PlatformOptions>();
   CLI::App* cmd = simulate->add_subcommand(
       "platform",
@@ -118,7 +119,7 @@ EXAMPLE
   The three gimbals' rates peak at 333 deg/s passing 1.7 deg from the vertical; the four's
   outer roll slews at its 60 deg/s limit and the inner roll stays within 6 deg:
     gimbal-lab simulate platform --path pitch-over --duration 18 --step 0.01 --every 100)");
-  cmd->callback([opt] { runPlatform(*opt); });
+  cmd->callback([opt, mode] { runPlatform(*opt, mode); });
 }
 
 }  // namespace gimbal::cli::simulate

@@ -39,7 +39,7 @@ Row rateRow(const RateSample& s, bool radians) {
   return row;
 }
 
-void runRates(const RatesOptions& opt) {
+void runRates(const RatesOptions& opt, CommandMode mode) {
   const double toRad = opt.radians ? 1.0 : deg2rad(1.0);
   RateComparison settings;
   settings.omega = vector3(opt.omega) * toRad;
@@ -60,6 +60,7 @@ void runRates(const RatesOptions& opt) {
                      formatMeasure(longest) + " s");
   }
 
+  if (mode == CommandMode::kCheckOnly) return;
   SampleWriter writer(opt.run.json);
   RateStepper stepper(settings);
   for (long n = 0; n <= timing.steps; ++n) {
@@ -73,7 +74,7 @@ void runRates(const RatesOptions& opt) {
 
 }  // namespace
 
-void addRatesCommand(CLI::App* simulate) {
+void addRatesCommand(CLI::App* simulate, CommandMode mode) {
   auto opt = std::make_shared<RatesOptions>();
   CLI::App* cmd = simulate->add_subcommand(
       "rates",
@@ -105,7 +106,7 @@ Angles in degrees (rates in deg/s), radians with --radians.
 EXAMPLE
   Pitching through β = 90° with a little roll and yaw, a coarse 0.1 s step:
     gimbal-lab simulate rates --omega 0.01 10 0.01 --start ZYX 0 80 0 --step 0.1 --duration 2)");
-  cmd->callback([opt] { runRates(*opt); });
+  cmd->callback([opt, mode] { runRates(*opt, mode); });
 }
 
 }  // namespace gimbal::cli::simulate

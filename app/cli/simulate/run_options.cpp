@@ -10,8 +10,9 @@
 namespace gimbal::cli::simulate {
 namespace {
 
-// 10⁷ steps of the rate comparison take about 8 s here; more is a typo, not a lesson.
-constexpr double kMaxSteps = 1e7;
+// 10⁶ steps take a few seconds at the most, printed whole (README, `simulate`'s costs); more
+// is a typo, not a lesson.
+constexpr double kMaxSteps = 1e6;
 
 }  // namespace
 
@@ -37,7 +38,7 @@ Timing readTiming(const RunOptions& run) {
   const double steps = stepCount(h, duration);
   if (steps > kMaxSteps) {
     throw UsageError("--duration / --step is " + numberText(steps) +
-                     " steps; at most 10000000 are allowed");
+                     " steps; at most 1000000 are allowed");
   }
   return {h, static_cast<long>(steps), run.every};
 }

@@ -8,7 +8,7 @@
 
 namespace gimbal::cli {
 
-void addSimulateCommand(CLI::App& app) {
+void addSimulateCommand(CLI::App& app, CommandMode mode) {
   CLI::App* command = app.add_subcommand(
       "simulate",
       "Simulate rate kinematics (rates), attitude control (control), interpolation "
@@ -23,10 +23,10 @@ EXAMPLES
   docs/math.md §5, unwinding: the plain law turns through about 353°, sign-eta through 10°:
     gimbal-lab simulate control --inertia 1 2 3 --k 1 --kd 2 --start axis-angle 0 0 1 350 \
         --law sign-eta --step 0.01 --duration 40 --every 100 --json)");
-  simulate::addRatesCommand(command);
-  simulate::addControlCommand(command);
-  simulate::addInterpolateCommand(command);
-  simulate::addPlatformCommand(command);
+  simulate::addRatesCommand(command, mode);
+  simulate::addControlCommand(command, mode);
+  simulate::addInterpolateCommand(command, mode);
+  simulate::addPlatformCommand(command, mode);
 }
 
 }  // namespace gimbal::cli

@@ -1,0 +1,50 @@
+// The `simulate` and `snapshot` command lines: the input is the arguments after
+// "gimbal-lab", one a line. The commands run in CommandMode::kCheckOnly: they read and check
+// every input, then stop before the run, the render or any file written. Invariants: no
+// crash, and either the inputs are accepted or the error is a CLI11 parse error or a
+// UsageError of one printable line that does not quote an argument whole.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli/errors.hpp"
+#include "cli/output.hpp"
+#include "cli/simulate.hpp"
+#include "cli/snapshot.hpp"
+#include "text/printable.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gimbal;
+  std::vector<std::string> args = {"gimbal-lab"};
+  std::string arg;
+  for (std::size_t i = 0; i < size; ++i) {
+    if (data[i] == '\n') {
+      args.push_back(arg);
+      arg.clear();
+    } else {
+      arg += static_cast<char>(data[i]);
+    }
+  }
+  if (!arg.empty()) args.push_back(arg);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+
+  CLI::App app;
+  app.require_subcommand(1);
+  cli::addSimulateCommand(app, cli::CommandMode::kCheckOnly);
+  cli::addSnapshotCommand(app, cli::CommandMode::kCheckOnly);
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::ParseError&) {
+  } catch (const cli::UsageError& e) {
+    const std::string message = e.what();
+    if (message.empty() || printable(message) != message || message.size() > kMessageBytes) {
+      std::abort();
+    }
+  }
+  // Nothing is printed in kCheckOnly mode.
+  if (!cli::takePendingOutput().empty()) std::abort();
+  return 0;
+}
