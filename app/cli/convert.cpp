@@ -19,6 +19,7 @@
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
 #include "rotation_input/rotation_input.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli {
 namespace {
@@ -48,8 +49,8 @@ KindSpec parseKind(const std::string& text) {
   if (text.rfind("equivalents:", 0) == 0) {
     return {Kind::Equivalents, parseSequence(text.substr(12))};
   }
-  throw UsageError("unknown kind '" + text +
-                   "'; valid: matrix, euler:SEQ, quaternion, axis-angle, equivalents[:SEQ]" +
+  throw UsageError("unknown kind " + quoteValue(text) +
+                   "; valid: matrix, euler:SEQ, quaternion, axis-angle, equivalents[:SEQ]" +
                    " (SEQ one of: " + EulerSequence::allNamesText() + ")");
 }
 
@@ -292,7 +293,7 @@ void runConvert(const ConvertOptions& opt) {
   const std::vector<KindSpec> targets = parseTargets(opt.to);
   const std::size_t expected = numberCount(from.kind);
   if (opt.numbers.size() != expected) {
-    throw UsageError("--from " + opt.from + " takes " + std::to_string(expected) +
+    throw UsageError("--from " + quoteValue(opt.from) + " takes " + std::to_string(expected) +
                      " numbers, got " + std::to_string(opt.numbers.size()));
   }
   std::vector<double> values;
@@ -395,7 +396,7 @@ EXAMPLES
     for (const std::string& extra : cmd->remaining()) {
       if (extra == "--") continue;
       parseFiniteNumber(extra);  // throws "not a number" / "not a finite number"
-      throw UsageError("'" + extra + "' looks like an option; put the numbers after --");
+      throw UsageError(quoteValue(extra) + " looks like an option; put the numbers after --");
     }
     runConvert(*opt);
   });

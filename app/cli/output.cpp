@@ -21,6 +21,8 @@ std::string& waiting() {
   return text;
 }
 
+bool capturing = false;
+
 }  // namespace
 
 void guardStandardStreams() {
@@ -33,10 +35,11 @@ void guardStandardStreams() {
 
 void print(std::string_view text) {
   waiting().append(text);
-  if (waiting().size() >= kFlushBytes) flushOutput();
+  if (waiting().size() >= kFlushBytes && !capturing) flushOutput();
 }
 
 void flushOutput() {
+  if (capturing) return;
   std::string& text = waiting();
   std::size_t done = 0;
   while (done < text.size()) {
@@ -52,7 +55,9 @@ void flushOutput() {
   text.clear();
 }
 
-std::string takePendingOutput() {
+void captureOutput() { capturing = true; }
+
+std::string takeCapturedOutput() {
   std::string text;
   text.swap(waiting());
   return text;

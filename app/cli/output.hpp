@@ -21,8 +21,9 @@ void print(std::string_view text);
 // Writes what waits. Throws RuntimeFailure when a write fails.
 void flushOutput();
 
-// What waits, taken instead of written: how the fuzzers read a command's output without a
-// file descriptor (a command's output under 16 KiB waits until main flushes it).
-std::string takePendingOutput();
+// From now on what the commands print is kept, not written, until takeCapturedOutput():
+// how the fuzzers read a command's output without a file descriptor.
+void captureOutput();
+std::string takeCapturedOutput();
 
 }  // namespace gimbal::cli

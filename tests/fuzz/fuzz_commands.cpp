@@ -31,6 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
 
+  cli::captureOutput();
   CLI::App app;
   app.require_subcommand(1);
   cli::addSimulateCommand(app, cli::CommandMode::kCheckOnly);
@@ -45,6 +46,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   // Nothing is printed in kCheckOnly mode.
-  if (!cli::takePendingOutput().empty()) std::abort();
+  if (!cli::takeCapturedOutput().empty()) std::abort();
   return 0;
 }

@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
 
-  // The output waits in cli/output's buffer (it is small); its warnings go to std::cerr.
+  // The output is kept in cli/output's buffer; the warnings go to std::cerr.
+  gimbal::cli::captureOutput();
   std::ostringstream err;
   std::streambuf* const oldErr = std::cerr.rdbuf(err.rdbuf());
   bool failed = false;
@@ -46,6 +47,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   std::cerr.rdbuf(oldErr);
-  if (failed == gimbal::cli::takePendingOutput().empty()) return 0;
+  if (failed == gimbal::cli::takeCapturedOutput().empty()) return 0;
   std::abort();  // output and an error, or neither
 }

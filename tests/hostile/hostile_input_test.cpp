@@ -227,7 +227,7 @@ std::vector<std::string> words(const std::string& line) {
 TEST_F(HostileInput, StepsTooLongForTheIntegratorAreRefusedWithTheLongestThatWorks) {
   const std::string plant = "simulate control --inertia 1 2 3 --start axis-angle 0 0 1 350 ";
   expectRefused(words(plant + "--k 1 --kd 100 --law plain --step 0.1 --duration 30"),
-                "--step 0.1 is too long for this body and these gains");
+                "--step '0.1' is too long for this body and these gains");
   expectRefused(words(plant + "--k 1 --kd 100 --law plain --step 0.1 --duration 30"),
                 "the longest step that works is 0.0249988");
   expectRefused(words(plant + "--k 1e10 --kd 2 --law plain --step 0.01 --duration 1"), "too long");
@@ -236,8 +236,9 @@ TEST_F(HostileInput, StepsTooLongForTheIntegratorAreRefusedWithTheLongestThatWor
                               "--duration 1"),
                 "too long");
   expectRefused(words(kControlRun + "--step 1e308 --duration 1e308"), "--step");
-  expectRefused(words("simulate rates --omega 1e80 0 0 --start ZYX 0 0 0 --step 0.1 --duration 1"),
-                "--step 0.1 is too long for |ω| = 1.00e+80 °/s: RK4 on eq. 9 needs h·|ω|/2 <= 2.5");
+  expectRefused(
+      words("simulate rates --omega 1e80 0 0 --start ZYX 0 0 0 --step 0.1 --duration 1"),
+      "--step '0.1' is too long for |ω| = 1.00e+80 °/s: RK4 on eq. 9 needs h·|ω|/2 <= 2.5");
   expectStateRefused(
       write("stiff.json", R"({"scene": "control", "control": {"kd": [100], "h": 0.1}})"),
       "control.h = 0.1 s is too long for this body and these gains: RK4 is stable up to 0.02499");

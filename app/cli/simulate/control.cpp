@@ -47,7 +47,7 @@ void runControl(const ControlOptions& opt, CommandMode mode) {
 
   AttitudeController controller;
   controller.k = parseFiniteNumber(opt.k);
-  if (controller.k <= 0.0) throw UsageError("--k must be > 0, got " + opt.k);
+  if (controller.k <= 0.0) throw UsageError("--k must be > 0, got " + quoteValue(opt.k));
   if (opt.kd.size() == 2) throw UsageError("--kd takes 1 number (K_d = D·1) or 3 (a diagonal)");
   const std::vector<double> kd = positiveNumbers("--kd", opt.kd);
   const Eigen::Vector3d kdDiagonal =
@@ -65,11 +65,11 @@ void runControl(const ControlOptions& opt, CommandMode mode) {
   const Timing timing = readTiming(opt.run);
   const double longest = longestStableStep(body, controller, start);
   if (timing.h > longest) {
-    throw UsageError("--step " + opt.run.step + " is too long for this body and these gains: " +
-                     "RK4 needs h·λ_max <= " + numberText(kRk4StableProduct) +
-                     ", λ_max = " + formatMeasure(fastestClosedLoopRate(body, controller, start)) +
-                     " 1/s (docs/math.md §5); the longest step that works is " +
-                     formatMeasure(longest) + " s");
+    throw UsageError(
+        "--step " + quoteValue(opt.run.step) + " is too long for this body and these gains: " +
+        "RK4 needs h·λ_max <= " + numberText(kRk4StableProduct) +
+        ", λ_max = " + formatMeasure(fastestClosedLoopRate(body, controller, start)) +
+        " 1/s (docs/math.md §5); the longest step that works is " + formatMeasure(longest) + " s");
   }
 
   if (mode == CommandMode::kCheckOnly) return;

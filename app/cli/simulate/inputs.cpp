@@ -89,7 +89,7 @@ std::vector<double> positiveNumbers(const std::string& option,
   for (double v : values) {
     if (v <= 0.0) {
       std::string given;
-      for (const std::string& text : texts) given += " " + text;
+      for (const std::string& text : texts) given += " " + quoteValue(text);
       throw UsageError(option + ": every value must be > 0, got" + given);
     }
   }

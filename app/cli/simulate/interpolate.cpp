@@ -14,6 +14,7 @@
 #include "cli/simulate/run_options.hpp"
 #include "cli/simulate/samples.hpp"
 #include "core/interpolation.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
@@ -38,7 +39,8 @@ std::optional<double> degrees(const std::optional<double>& radians) {
 
 EulerAttitude readEulerEnd(const std::string& option, const std::vector<std::string>& tokens) {
   if (!isEulerKind(tokens[0])) {
-    throw UsageError(option + ": unknown kind '" + tokens[0] + "'; valid: euler:SEQ A B C");
+    throw UsageError(option + ": unknown kind " + quoteValue(tokens[0]) +
+                     "; valid: euler:SEQ A B C");
   }
   return readEuler(option, tokens);
 }

@@ -12,6 +12,7 @@
 #include "cli/simulate/inputs.hpp"
 #include "cli/simulate/run_options.hpp"
 #include "cli/simulate/samples.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
@@ -36,14 +37,15 @@ PlatformSettings platformSettings(const PlatformOptions& opt) {
     const auto found = std::find_if(paths.begin(), paths.end(),
                                     [&](const VehiclePath& p) { return opt.path == p.name; });
     if (found == paths.end()) {
-      throw UsageError("unknown --path '" + opt.path +
-                       "'; valid: pitch-over, barrel-roll, tumble, rates");
+      throw UsageError("unknown --path " + quoteValue(opt.path) +
+                       "; valid: pitch-over, barrel-roll, tumble, rates");
     }
     if (!opt.omega.empty()) throw UsageError("--omega goes with --path rates only");
     settings = found->settings;
   }
   const double limit = parseFiniteNumber(opt.servoLimit);
-  if (limit <= 0.0) throw UsageError("--servo-limit must be > 0 °/s, got " + opt.servoLimit);
+  if (limit <= 0.0)
+    throw UsageError("--servo-limit must be > 0 °/s, got " + quoteValue(opt.servoLimit));
   settings.servoLimit = deg2rad(limit);
   return settings;
 }
@@ -69,7 +71,7 @@ void runPlatform(const PlatformOptions& opt, CommandMode mode) {
   PlatformSettings settings = platformSettings(opt);
   const Timing timing = readTiming(opt.run);
   if (timing.h > kMaxPlatformStep) {
-    throw UsageError("--step must be at most 0.1 s for the servo, got " + opt.run.step);
+    throw UsageError("--step must be at most 0.1 s for the servo, got " + quoteValue(opt.run.step));
   }
   settings.step = timing.h;
   if (mode == CommandMode::kCheckOnly) return;

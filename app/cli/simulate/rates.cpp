@@ -11,6 +11,7 @@
 #include "cli/simulate/samples.hpp"
 #include "core/kinematics.hpp"
 #include "core/rate_comparison.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
@@ -52,7 +53,7 @@ void runRates(const RatesOptions& opt, CommandMode mode) {
   settings.step = timing.h;
   const double longest = longestStableStep(settings.omega);
   if (timing.h > longest) {
-    throw UsageError("--step " + opt.run.step +
+    throw UsageError("--step " + quoteValue(opt.run.step) +
                      " is too long for |ω| = " + formatMeasure(settings.omega.norm() / toRad) +
                      (opt.radians ? " rad/s" : " °/s") +
                      ": RK4 on eq. 9 needs h·|ω|/2 <= " + numberText(kRk4StableProduct) +

@@ -6,6 +6,7 @@
 #include "cli/numbers.hpp"
 #include "cli/simulate/samples.hpp"
 #include "core/attitude.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::cli::simulate {
 namespace {
@@ -32,8 +33,9 @@ void addRunOptions(CLI::App* cmd, RunOptions& run) {
 Timing readTiming(const RunOptions& run) {
   const double h = parseFiniteNumber(run.step);
   const double duration = parseFiniteNumber(run.duration);
-  if (h <= 0.0) throw UsageError("--step must be > 0 seconds, got " + run.step);
-  if (duration <= 0.0) throw UsageError("--duration must be > 0 seconds, got " + run.duration);
+  if (h <= 0.0) throw UsageError("--step must be > 0 seconds, got " + quoteValue(run.step));
+  if (duration <= 0.0)
+    throw UsageError("--duration must be > 0 seconds, got " + quoteValue(run.duration));
   if (run.every < 1) throw UsageError("--every must be >= 1, got " + std::to_string(run.every));
   const double steps = stepCount(h, duration);
   if (steps > kMaxSteps) {
