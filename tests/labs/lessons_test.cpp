@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "bare_imgui.hpp"
 #include "core/matrix.hpp"
@@ -22,6 +23,8 @@
 #include "labs/gunner/gunner_panel.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/interpolate/interpolate_panel.hpp"
+#include "labs/platform/platform_lab.hpp"
+#include "labs/platform/platform_state.hpp"
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
@@ -70,12 +73,58 @@ class LessonSteps : public test::BareImGui {
     return transcript.text();
   }
 
+  // What the frame shows now: the lab's readout as ImGui logs its text, and the scene's
+  // labels.
+  std::string shown() {
+    const std::unique_ptr<LabView> view = labs.of(s.lab).view(s);
+    ImGui::NewFrame();
+    ImGui::Begin("readout");
+    ImGui::LogToClipboard();
+    view->drawReadout({});
+    ImGui::LogFinish();
+    ImGui::End();
+    ImGui::Render();
+    std::string text = ImGui::GetClipboardText();
+    const Lab& lab = labs.of(s.lab);
+    for (const scene::Label& label : view->scene(lab.cameraFor(s, 16.0f / 9)).labels) {
+      text += "\n[label] " + label.text;
+    }
+    return text;
+  }
+
   Labs labs;
   Lessons lessons{labs};
   AppState s;
 };
 
 #define EXPECT_SAYS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
+// Issue 21: before the answer is revealed, nothing the frame shows answers the question
+// (the panel, its plots' captions and the scene's labels); after it, the same readouts are
+// back.
+TEST_F(LessonSteps, NothingShownBeforeTheRevealAnswersTheQuestion) {
+  const struct {
+    const char* step;
+    std::vector<std::string> answers;  // what would give the answer away
+  } cases[] = {
+      {"Which one went wrong?", {"off by"}},
+      {"350° about z", {"still to go", "° to go"}},
+      {"25° or 80°?", {"σ2", "× ", "%", "cos e)"}},
+      {"Straight up", {"unbounded", "σ2", "× 0.000", "%"}},
+      {"The long way round", {"shortest turn"}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.step);
+    go(c.step);
+    const std::string before = shown();
+    for (const std::string& part : c.answers) {
+      EXPECT_EQ(before.find(part), std::string::npos) << part << " in:\n" << before;
+    }
+    lessons.reveal();
+    const std::string after = shown();
+    EXPECT_NE(after.find(c.answers.front()), std::string::npos) << after;
+  }
+}
 
 // --- the gunner's mount ------------------------------------------------------------------
 
@@ -321,6 +370,25 @@ TEST_F(LessonSteps, VNeverIncreasesYetThePlainLawTurnsTheLongWay) {
   EXPECT_SAYS(text, "4k at η_e = −1");
 }
 
+// Issue 21: the barrel roll's rest is taken mostly by the azimuth gimbal, not the inner
+// roll; the answer names the rates of the run at the time shown.
+TEST_F(LessonSteps, ASlowOuterRollLeavesTheRestToTheGimbalsInsideIt) {
+  go("A slow outer roll");
+  const std::string text = answer();
+  const auto& lab = dynamic_cast<const platform::PlatformLab&>(labs.of("platform"));
+  const PlatformState& p = s.section<PlatformState>();
+  const auto run = lab.runOf(p);
+  const Eigen::Vector4d rates = run->sample(run->indexAt(p.time)).fourRates.value();
+  const auto deg = [&](int i) { return std::abs(rad2deg(rates[i])); };
+  EXPECT_GT(deg(3), 2 * deg(2)) << "the azimuth takes most of it";
+  char expected[160];
+  std::snprintf(expected, sizeof expected,
+                "now the outer roll turns at %.0f°/s, the inner roll at %.0f°/s and the azimuth at "
+                "%.0f°/s",
+                deg(0), deg(2), deg(3));
+  EXPECT_SAYS(text, expected);
+}
+
 TEST_F(LessonSteps, ASmallKdDrainsVSlowlyAndSettlesLater) {
   go("A small K_d");
   EXPECT_EQ(s.section<ControlState>().kd[0], 0.3);
@@ -331,7 +399,8 @@ TEST_F(LessonSteps, ASmallKdDrainsVSlowlyAndSettlesLater) {
       lab.run(s.section<ControlState>(), s.section<ControlState>().law);
   double steepest = 0.0;
   for (double v : run->Vdot) steepest = std::min(steepest, v);
-  EXPECT_SAYS(text, format("K_d = 0.30: dV/dt at most %.4f", steepest));
+  EXPECT_SAYS(text,
+              format("K_d = 0.30: dV/dt, never above 0, falls to %.4f at its steepest", steepest));
   ControlState reference = s.section<ControlState>();
   reference.kd.fill(2.0);
   const std::optional<double> slow = run->settledFrom(1.0);

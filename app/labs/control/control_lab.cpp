@@ -134,7 +134,7 @@ void ControlLab::validate(const AppState& state) const {
 }
 
 scene::Scene ControlView::scene(const scene::Camera& camera) const {
-  return buildScene(model_, camera);
+  return buildScene(model_, camera, hidden_ & kWholeTurn);
 }
 
 void ControlView::drawReadout(const ui::PanelStyle& style) const {

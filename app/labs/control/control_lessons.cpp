@@ -57,9 +57,11 @@ void lyapunovAnswer(const ControlModel& m) {
           run.V.front(), run.V.back(), run.result.maxLyapunovIncrease, run.turnedDeg.back(),
           errorDegrees(run.sample(0)));
   wrapped(kAnswer,
-          "LaSalle: dV/dt = 0 only where ω = 0, which forces u = 0 and ε_e = 0: η_e → ±1. Both "
-          "are the desired attitude (φ = 0 or 360°), but V's potential k[ε_eᵀε_e + (η_e − 1)²] "
-          "is 0 at η_e = +1 and 4k at η_e = −1.");
+          "LaSalle: dV/dt = 0 where ω = 0, but a moment at rest is not enough (at t = 0 the "
+          "body is at rest and u is not 0). A motion that stays where dV/dt = 0 has ω = 0 "
+          "throughout, so ω̇ = 0, so u = 0, so ε_e = 0: η_e → ±1. Both are the desired "
+          "attitude (φ = 0 or 360°), but V's potential k[ε_eᵀε_e + (η_e − 1)²] is 0 at "
+          "η_e = +1 and 4k at η_e = −1.");
   if (run.law == ControlLaw::Plain) {
     wrapped(kAnswer,
             "Starting at η_e = %.3f, V(0) = %.3f is near that top (4k = %.1f): V only goes "
@@ -89,8 +91,9 @@ void turnAnswer(const ControlLab& lab, const ControlState& s) {
 
 void dampingLine(const char* what, const ControlState& s, const ControlRun& run) {
   wrapped(kAnswer,
-          "%s K_d = %.2f: dV/dt at most %.4f; V at 1%% of V(0) at %s; within %.0f° from %s.", what,
-          s.kd[0], steepestFall(run), timeText(timeToFall(run, 0.01)).c_str(), kSettledDeg,
+          "%s K_d = %.2f: dV/dt, never above 0, falls to %.4f at its steepest; V at 1%% of V(0) "
+          "at %s; within %.0f° from %s.",
+          what, s.kd[0], steepestFall(run), timeText(timeToFall(run, 0.01)).c_str(), kSettledDeg,
           timeText(run.settledFrom(kSettledDeg)).c_str());
 }
 
@@ -136,7 +139,8 @@ std::vector<LessonStep> ControlLab::lessonSteps() {
        [this](const AppState& s, const LabView&) { turnAnswer(*this, s.section<ControlState>()); },
        kWholeTurn},
       {"Attitude control", "A small K_d",
-       "Set K_d small with the slider below. What happens to dV/dt, and to the time to settle?",
+       "K_d is small here (0.3; the default is 2). What happens to dV/dt, and to the time to "
+       "settle? The slider below changes K_d.",
        [](AppState& s) {
          ControlState& c = exampleAt(s);
          c.law = ControlLaw::SignEta;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "labs/control/control_state.hpp"
 #include "ui/plot.hpp"
@@ -38,30 +39,42 @@ PlotOptions plotOptions(const char* title, const ControlModel& m) {
   return o;
 }
 
+// The series up to sample `last`, a gap after it (the plot skips values that are not finite):
+// while the whole run is concealed, what comes later would answer the question.
+std::vector<double> upTo(const std::vector<double>& values, std::size_t last) {
+  std::vector<double> shown = values;
+  for (std::size_t i = last + 1; i < shown.size(); ++i) {
+    shown[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+  return shown;
+}
+
 void drawPlots(const ControlModel& m, Readouts hidden) {
   const ControlRun& run = *m.run;
   const std::vector<double>& x = run.time;
+  const std::size_t last = hidden & kWholeTurn ? m.index : x.size();
+  const std::vector<double> V = upTo(run.V, last), kinetic = upTo(run.kinetic, last),
+                            potential = upTo(run.potential, last),
+                            VdotDifference = upTo(run.VdotDifference, last),
+                            Vdot = upTo(run.Vdot, last), eta = upTo(run.eta, last);
 
   PlotOptions v = plotOptions("", m);
   v.yMin = 0.0;
-  plot(v, x,
-       {{"V", kWhite, &run.V},
-        {"½ωᵀIω", kCarrier, &run.kinetic},
-        {"potential", kWarn, &run.potential}});
+  plot(v, x, {{"V", kWhite, &V}, {"½ωᵀIω", kCarrier, &kinetic}, {"potential", kWarn, &potential}});
 
   // V̇ ≤ 0: the top of the plot is 0, in green.
   PlotOptions vdot = plotOptions("dV/dt", m);
   vdot.yMax = 0.0;
   vdot.lines = {{0.0, kGood, ""}};
   plot(vdot, x,
-       {{"ΔV/Δt", kWhite, &run.VdotDifference},
-        {"−ωᵀK_dω", ImVec4(kWarn.x, kWarn.y, kWarn.z, 0.6f), &run.Vdot}});
+       {{"ΔV/Δt", kWhite, &VdotDifference},
+        {"−ωᵀK_dω", ImVec4(kWarn.x, kWarn.y, kWarn.z, 0.6f), &Vdot}});
 
-  PlotOptions eta = plotOptions("", m);
-  eta.yMin = -1.1;
-  eta.yMax = 1.1;
-  eta.lines = {{1.0, kGood, "+1"}, {-1.0, kGood, "−1"}};
-  plot(eta, x, {{"η_e", kWhite, &run.eta}});
+  PlotOptions etaPlot = plotOptions("", m);
+  etaPlot.yMin = -1.1;
+  etaPlot.yMax = 1.1;
+  etaPlot.lines = {{1.0, kGood, "+1"}, {-1.0, kGood, "−1"}};
+  plot(etaPlot, x, {{"η_e", kWhite, &eta}});
 
   if (hidden & kWholeTurn) {
     hiddenUntilRevealed("the angles over the whole run");
@@ -100,9 +113,14 @@ void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
   // + 0.0: at rest −ωᵀK_dω is −0, printed as 0.
   ImGui::Text("dV/dt = −ωᵀK_dω = %.3g   (ΔV/Δt %.3g)", now.Vdot + 0.0, run.VdotDifference[i]);
   ImGui::TextColored(kDim, "ΔV/Δt and −ωᵀK_dω differ by %.1e at most", run.largestVdotGap);
-  ImGui::Text("turned %.1f°, still to go ", run.turnedDeg[i]);
-  ImGui::SameLine(0, 0);
-  ImGui::TextColored(kViolet, "%.1f°", run.toGoDeg[i]);
+  if (hidden & kWholeTurn) {
+    // Which way round is the question: the angle still to go answers it.
+    ImGui::Text("turned %.1f°", run.turnedDeg[i]);
+  } else {
+    ImGui::Text("turned %.1f°, still to go ", run.turnedDeg[i]);
+    ImGui::SameLine(0, 0);
+    ImGui::TextColored(kViolet, "%.1f°", run.toGoDeg[i]);
+  }
   if (hidden & kWholeTurn) {
     hiddenUntilRevealed("how far the run turns by its end");
   } else {

@@ -66,12 +66,18 @@ void addArrow(Scene& scene, const char* tag, const Eigen::Matrix3f& R, const Eig
   if (tip.norm() > 0.05f) scene.labels.push_back({1.08f * tip, label, color});
 }
 
-// The error's eigenaxis through the centre, and the arc the nose would sweep turning the
-// angle still to go about it (dashed).
-void addEigenaxis(Scene& scene, const Eigen::Matrix3f& R, const RemainingTurn& turn) {
+// The error's eigenaxis through the centre, and (unless concealed) the arc the nose would
+// sweep turning the angle still to go about it (dashed).
+void addEigenaxis(Scene& scene, const Eigen::Matrix3f& R, const RemainingTurn& turn,
+                  bool turnConcealed) {
   const Vector3f axis = R * turn.axis.cast<float>();
   LineBatch b = batch(kTagEigenaxis, 2.5f, false);
   segment(b, -kEigenaxisReach * axis, kEigenaxisReach * axis, kEigenaxisColor);
+  if (turnConcealed) {
+    scene.lines.push_back(std::move(b));
+    scene.labels.push_back({(kEigenaxisReach + 0.2f) * axis, "q_e axis", kEigenaxisColor});
+    return;
+  }
   const Vector3f nose = R * scene::kNoseTip;
   const int steps = std::max(8, static_cast<int>(std::ceil(turn.angle / (2 * kPi) * 96)));
   for (int i = 0; i + 1 < steps; i += 2) {
@@ -97,7 +103,7 @@ Camera autoCamera(float aspect) {
   return scene::frameSphere(Vector3f(0.0f, 0.0f, -0.3f), 4.2f, Vector3f(8.8f, -7.8f, 7.2f), aspect);
 }
 
-Scene buildScene(const ControlModel& model, const Camera& camera) {
+Scene buildScene(const ControlModel& model, const Camera& camera, bool turnConcealed) {
   Scene scene;
   scene.camera = camera;
   scene::setSpaceSky(scene.environment);
@@ -119,7 +125,7 @@ Scene buildScene(const ControlModel& model, const Camera& camera) {
   }
   // Not the same test: at η_e = −1 the plain law still has a whole turn to go.
   const RemainingTurn turn = remainingTurn(run.controller, now.qe);
-  if (rad2deg(turn.angle) > kGhostToleranceDeg) addEigenaxis(scene, R, turn);
+  if (rad2deg(turn.angle) > kGhostToleranceDeg) addEigenaxis(scene, R, turn, turnConcealed);
   if (const SimulationSample* other = model.otherNow()) {
     const std::string name = std::string(lawName(model.other->law)) + " law";
     addGhost(scene, lib.otherGhost, other->state.q, name, Vector3f(0, 0, -0.45f),

@@ -26,7 +26,9 @@ inline constexpr double kGhostToleranceDeg = 0.1;
 inline constexpr float kRateScale = 5.0f;
 inline constexpr float kTorqueScale = 6.0f;
 
-scene::Scene buildScene(const ControlModel& model, const scene::Camera& camera);
+// With `turnConcealed` (a lesson asks which way round the law turns) the eigenaxis has no
+// arc and its label no angle still to go: they would answer it.
+scene::Scene buildScene(const ControlModel& model, const scene::Camera& camera, bool turnConcealed);
 
 // The angle between the body and the desired attitude, degrees in [0, 180].
 double errorDegrees(const SimulationSample& sample);

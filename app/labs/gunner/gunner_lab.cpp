@@ -25,7 +25,7 @@ class GunnerView : public LabView {
       : state_(state), mount_(mountOf(state)), hidden_(hidden), feedback_(feedback) {}
 
   scene::Scene scene(const scene::Camera& camera) const override {
-    return buildScene(state_, camera, feedback_);
+    return buildScene(state_, camera, feedback_, hidden_ & (kDofReadout | kRateFactor));
   }
   void drawReadout(const ui::PanelStyle& style) const override {
     gunner::drawReadout(state_, mount_, style, hidden_);

@@ -26,6 +26,8 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
 
   const int dof = mount.effectiveDof();
   const Eigen::Vector2d sigma = mount.singularValues();
+  // σ2 = cos e, the targeting ease and the rate factor 1/cos e each give the others away.
+  const bool numbersHidden = hidden & (kDofReadout | kRateFactor);
   if (hidden & kDofReadout) {
     hiddenUntilRevealed("the effective DOF and the singular values");
   } else {
@@ -39,11 +41,13 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
             nearlyOne  ? "2 (nearly 1)"
             : dof == 2 ? "2"
                        : "1");
-    ImGui::Text("singular values of J:  σ1 = %.3f   σ2 = %.*f", sigma[0], cosDecimals(mount),
-                sigma[1]);
+    if (!numbersHidden) {
+      ImGui::Text("singular values of J:  σ1 = %.3f   σ2 = %.*f", sigma[0], cosDecimals(mount),
+                  sigma[1]);
+    }
   }
   const double factor = mount.azimuthRateFactor();
-  if (hidden & kRateFactor) {
+  if (numbersHidden) {
     hiddenUntilRevealed("the ring rate per sideways aim rate");
   } else if (std::isfinite(factor)) {
     ImGui::Text("ring rate per sideways aim rate: ×%.2f", factor);
@@ -53,6 +57,10 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
 
   // Targeting ease is σ2 = cos e: green when sideways aim is as easy as up-down, red at
   // the zenith where it is lost.
+  if (numbersHidden) {
+    hiddenUntilRevealed("the targeting ease");
+    return;
+  }
   const auto ease = static_cast<float>(sigma[1]);
   ImGui::Text("targeting ease (cos e)");
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, mix(kBad, kGood, ease));

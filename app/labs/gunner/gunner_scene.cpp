@@ -156,7 +156,7 @@ Label targetLabel(const Vector3f& where, const std::optional<AimFeedback>& feedb
 }  // namespace
 
 Scene buildScene(const GunnerState& state, const Camera& camera,
-                 const std::optional<AimFeedback>& feedback) {
+                 const std::optional<AimFeedback>& feedback, bool numbersConcealed) {
   const Models& lib = models();
   Scene scene;
   scene.camera = camera;
@@ -244,8 +244,12 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   scene.lines.push_back(std::move(ellipseAxes));
   char caption[64];
   const double sigma2 = mount.singularValues()[1];
-  std::snprintf(caption, sizeof caption, "velocity ellipse 1 × %.*f (cos e)", cosDecimals(mount),
-                sigma2);
+  if (numbersConcealed) {
+    std::snprintf(caption, sizeof caption, "velocity ellipse");
+  } else {
+    std::snprintf(caption, sizeof caption, "velocity ellipse 1 × %.*f (cos e)", cosDecimals(mount),
+                  sigma2);
+  }
   scene.labels.push_back({aim + 1.25f * kEllipseScale * tangentUp, caption, kEllipseColor});
 
   if (state.target.show) {

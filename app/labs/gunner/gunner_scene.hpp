@@ -44,8 +44,11 @@ struct AimFeedback {
   bool lost = false;
 };
 
+// With `numbersConcealed` (a lesson asks for the rate factor or the DOF) the velocity
+// ellipse's caption carries no number: its σ2 = cos e would answer.
 scene::Scene buildScene(const GunnerState& state, const scene::Camera& camera,
-                        const std::optional<AimFeedback>& feedback = std::nullopt);
+                        const std::optional<AimFeedback>& feedback = std::nullopt,
+                        bool numbersConcealed = false);
 
 // Where a ray from `origin` along `direction` meets the sky sphere (centre kMountPosition,
 // radius kSkyRadius), as a direction from the pivot: of the two points, the one nearer

@@ -33,10 +33,10 @@ void nearLockAnswer(const InterpolateModel& m) {
   wrapped(kAnswer, "A and B are only %.1f° apart: that is slerp's whole turn.", run.shortestDeg());
   for (Interpolation method : kInterpolations) lengthLine(run, method);
   wrapped(kAnswer,
-          "Near β = 90° two attitudes this close can have Euler angles 180° apart in α and γ (B "
-          "is A pitched on past 90°, written with β back below 90°). Mixing the angles drags the "
-          "body through every attitude in between: the orange trails swing far off the short "
-          "arc. Slerp and nlerp never look at the angles.");
+          "Near β = 90° the first and third axes nearly line up, so two attitudes this close "
+          "can have α and γ 170° apart: only α − γ moves the body much, and B's α − γ is 340° "
+          "from A's. Mixing the angles runs α − γ through all 340°: the orange trails swing far "
+          "off the short arc. Slerp and nlerp never look at the angles.");
 }
 
 void rateAnswer(const InterpolateModel& m) {

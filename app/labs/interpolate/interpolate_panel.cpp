@@ -83,7 +83,8 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
               m.state.sequence.name().c_str());
   ImGui::Text("A = (%g, %g, %g)°   B = (%g, %g, %g)°", m.state.fromDeg[0], m.state.fromDeg[1],
               m.state.fromDeg[2], m.state.toDeg[0], m.state.toDeg[1], m.state.toDeg[2]);
-  ImGui::Text("the shortest turn from A to B: %.1f°", m.run->shortestDeg());
+  // Hidden with the turns: from the shortest turn the long way's 360° − it is a subtraction.
+  if (!(hidden & kTurns)) ImGui::Text("the shortest turn from A to B: %.1f°", m.run->shortestDeg());
   shortWayLine(m, hidden);
   if (hidden & kTurns) {
     hiddenUntilRevealed("how far each path turns");
@@ -98,10 +99,13 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
     }
   }
   ImGui::Separator();
-  plot(timePlot("|ω|, °/s", m), m.run->time(), shownSeries(m, &PathSeries::speedDeg));
-  if (!(hidden & kTurns)) {
-    plot(timePlot("still to go, °", m), m.run->time(), shownSeries(m, &PathSeries::toGoDeg));
+  if (hidden & kTurns) {
+    // Slerp's |ω| is its whole turn over the duration: the plot's scale would answer.
+    hiddenUntilRevealed("the plots of |ω| and of the angle still to go");
+    return;
   }
+  plot(timePlot("|ω|, °/s", m), m.run->time(), shownSeries(m, &PathSeries::speedDeg));
+  plot(timePlot("still to go, °", m), m.run->time(), shownSeries(m, &PathSeries::toGoDeg));
 }
 
 void drawControls(InterpolateState& s, Widgets& widgets) {

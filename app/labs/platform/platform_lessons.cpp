@@ -65,11 +65,19 @@ void fourAnswer(const PlatformModel& m) {
           "Inside the outer roll, the pitch, inner roll and azimuth axes are square to each "
           "other while the inner roll is at its null (their determinant is cos of the inner "
           "roll): together they can take any turn. The outer roll is the spare: servoed from "
-          "the inner roll's error, it turns so that the inner roll returns to null. Lock would "
-          "need the inner roll at ±90°.");
+          "the inner roll's error, it turns so that the inner roll returns to null. The four can "
+          "lock too, with the inner roll at ±90°: the servo keeps it far from there.");
+}
+
+// |the rate| of four-gimbal i (0 outer roll, 1 pitch, 2 inner roll, 3 azimuth), °/s; 0 at
+// the four's own lock, where the rates are none.
+double fourRateDeg(const PlatformSample& s, int i) {
+  return s.fourRates ? std::abs(rad2deg((*s.fourRates)[i])) : 0.0;
 }
 
 void servoAnswer(const PlatformLab& lab, const PlatformState& s) {
+  const std::shared_ptr<const PlatformRun> run = lab.runOf(s);
+  const PlatformSample& now = run->sample(run->indexAt(s.time));
   PlatformState fast = s;
   fast.servoLimitDegPerS = 360.0;
   wrapped(kAnswer,
@@ -78,9 +86,11 @@ void servoAnswer(const PlatformLab& lab, const PlatformState& s) {
           s.servoLimitDegPerS, largestInnerRoll(*lab.runOf(s)), largestInnerRoll(*lab.runOf(fast)));
   wrapped(kAnswer,
           "The barrel roll turns the vehicle about its nose, the outer roll's own axis, at "
-          "30°/s. An outer roll slower than that leaves the rest to the inner roll, which "
-          "drifts off its null; the margin it eats is what stands between the four gimbals and "
-          "their own lock at ±90°.");
+          "30°/s. An outer roll slower than that leaves the rest to the gimbals inside it: "
+          "now the outer roll turns at %.0f°/s, the inner roll at %.0f°/s and the azimuth at "
+          "%.0f°/s. The inner roll drifts off its null; the margin it eats is what stands "
+          "between the four gimbals and their own lock at ±90°.",
+          fourRateDeg(now, 0), fourRateDeg(now, 2), fourRateDeg(now, 3));
 }
 
 bool limitSlider(PlatformState& s) {
@@ -100,7 +110,8 @@ std::vector<LessonStep> PlatformLab::lessonSteps() {
        [](AppState& s) { presetAt(s, "platform-pitch-over").time = 5.0; }, nullptr,
        [](const AppState&, const LabView& v) { lampAnswer(PlatformLabView::of(v)); }},
       {"Inertial platforms", "Four gimbals",
-       "The same pitch-over on the four-gimbal platform. Why can four gimbals never lock?",
+       "The same pitch-over on the four-gimbal platform. Why do the four gimbals stay clear of "
+       "lock here?",
        [](AppState& s) {
          PlatformState& p = presetAt(s, "platform-pitch-over");
          p.view = PlatformView::Four;

@@ -35,7 +35,7 @@ RatesView::RatesView(const RatesState& state, std::shared_ptr<const RatesRun> ru
     : state_(state), run_(std::move(run)), sample_(run_->sampleAt(state.time)), hidden_(hidden) {}
 
 scene::Scene RatesView::scene(const scene::Camera& camera) const {
-  return buildScene(state_, sample_, *run_, camera);
+  return buildScene(state_, sample_, *run_, camera, hidden_ & kErrors);
 }
 
 void RatesView::drawReadout(const ui::PanelStyle& style) const {

@@ -55,7 +55,8 @@ void whyAnswer(const AppState& state, const RatesView& view) {
       [](double a, double b) { return std::isnan(a) || (!std::isnan(b) && a < b); });
   wrapped(kAnswer,
           "The Euler rates solve α̇ a1 + β̇ a2 + γ̇ a3 = ω. As β → 90° the axes a1 and a3 "
-          "line up (det[a1 a2 a3] = cos β → 0), so the parts along them grow as 1/cos β: "
+          "line up (for Z-Y-X det[a1 a2 a3] = −cos β → 0), so the parts along them grow as "
+          "1/cos β: "
           "this run's largest |α̇| is %.0f °/s, at t = %.2f s.",
           *peak, s.t[static_cast<std::size_t>(peak - s.alphaRate.begin())]);
   wrapped(kAnswer,

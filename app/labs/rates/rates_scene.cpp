@@ -34,7 +34,7 @@ void addGhost(Scene& scene, const char* tag, const Eigen::Matrix3d& R, const Vec
   segment(ghost, at(-1.1f, -0.5f, 0), at(-1.1f, 0.5f, 0), color);  // tailplane
   segment(ghost, at(-1.1f, 0, 0), at(-1.1f, 0, 0.6f), color);      // fin
   scene.lines.push_back(std::move(ghost));
-  scene.labels.push_back({at(1.8f, 0, 0), label, color});
+  if (!label.empty()) scene.labels.push_back({at(1.8f, 0, 0), label, color});
 }
 
 std::string ghostLabel(const char* what, double errorDeg) {
@@ -53,7 +53,7 @@ Camera autoCamera(float aspect) {
 }
 
 Scene buildScene(const RatesState& state, const RateSample& sample, const RatesRun& run,
-                 const Camera& camera) {
+                 const Camera& camera, bool errorsConcealed) {
   const Eigen::Vector3d euler = rad2deg(1.0) * sample.referenceEuler.angles;
   Scene scene = scene::eulerGimbalScene(GimbalModel::of(state.sequence, euler), camera);
 
@@ -72,11 +72,11 @@ Scene buildScene(const RatesState& state, const RateSample& sample, const RatesR
 
   if (sample.errRk4Deg > kGhostThresholdDeg) {
     addGhost(scene, kTagGhostRk4, sample.rk4.toActive(), kRk4Color,
-             ghostLabel("quaternion RK4", sample.errRk4Deg));
+             errorsConcealed ? "" : ghostLabel("quaternion RK4", sample.errRk4Deg));
   }
   if (sample.errEulerDeg > kGhostThresholdDeg) {
     addGhost(scene, kTagGhostEuler, eulerToMatrix(state.sequence, sample.eulerIntegrated),
-             kEulerColor, ghostLabel("Euler-angle RK4", sample.errEulerDeg));
+             kEulerColor, errorsConcealed ? "" : ghostLabel("Euler-angle RK4", sample.errEulerDeg));
   }
   return scene;
 }

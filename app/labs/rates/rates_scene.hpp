@@ -16,8 +16,10 @@ inline constexpr const char* kTagGhostEuler = "ghost-euler";
 // A ghost is drawn once its attitude is this far from the reference's.
 inline constexpr double kGhostThresholdDeg = 0.5;
 
+// With `errorsConcealed` (a lesson asks which integration went wrong) the ghosts carry no
+// labels: the labels name the integration and its error.
 scene::Scene buildScene(const RatesState& state, const RateSample& sample, const RatesRun& run,
-                        const scene::Camera& camera);
+                        const scene::Camera& camera, bool errorsConcealed);
 
 // The gimbal's 3/4 view, framed for the rates lab's panels.
 scene::Camera autoCamera(float aspect);
