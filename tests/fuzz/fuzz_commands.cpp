@@ -2,7 +2,8 @@
 // "gimbal-lab", one a line. The commands run in CommandMode::kCheckOnly: they read and check
 // every input, then stop before the run, the render or any file written. Invariants: no
 // crash, and either the inputs are accepted or the error is a CLI11 parse error or a
-// UsageError of one printable line that does not quote an argument whole.
+// UsageError that quotes no long argument whole (paths aside: a message names its file).
+// main prints every message through printable(), which makes it one line.
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdlib>
@@ -41,8 +42,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const CLI::ParseError&) {
   } catch (const cli::UsageError& e) {
     const std::string message = e.what();
-    if (message.empty() || printable(message) != message || message.size() > kMessageBytes) {
-      std::abort();
+    if (message.empty()) std::abort();
+    for (std::size_t i = 2; i < args.size(); ++i) {
+      const std::string& option = args[i - 1];
+      const bool path = option == "--state" || option == "-o" || option == "--output";
+      if (!path && args[i].size() > 2 * kQuotedValueBytes &&
+          message.find(args[i]) != std::string::npos) {
+        std::abort();
+      }
     }
   }
   // Nothing is printed in kCheckOnly mode.
