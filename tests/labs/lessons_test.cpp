@@ -374,7 +374,16 @@ TEST_F(LessonSteps, VNeverIncreasesYetThePlainLawTurnsTheLongWay) {
 // roll; the answer names the rates of the run at the time shown.
 TEST_F(LessonSteps, ASlowOuterRollLeavesTheRestToTheGimbalsInsideIt) {
   go("A slow outer roll");
+  // What the inner roll does is the question: its angle is not in the table until revealed.
+  const PlatformState& shownState = s.section<PlatformState>();
+  const auto shownRun =
+      dynamic_cast<const platform::PlatformLab&>(labs.of("platform")).runOf(shownState);
+  const double innerDeg = shownRun->fourDeg[2][shownRun->indexAt(shownState.time)];
+  char innerText[32];
+  std::snprintf(innerText, sizeof innerText, "%7.1f°", innerDeg);
+  EXPECT_EQ(shown().find(innerText), std::string::npos) << innerText << " in " << shown();
   const std::string text = answer();
+  EXPECT_NE(shown().find(innerText), std::string::npos) << innerText << " not in " << shown();
   const auto& lab = dynamic_cast<const platform::PlatformLab&>(labs.of("platform"));
   const PlatformState& p = s.section<PlatformState>();
   const auto run = lab.runOf(p);

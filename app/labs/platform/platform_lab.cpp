@@ -29,7 +29,7 @@ scene::Scene PlatformLabView::scene(const scene::Camera& camera) const {
 }
 
 void PlatformLabView::drawReadout(const ui::PanelStyle& style) const {
-  platform::drawReadout(model_, style);
+  platform::drawReadout(model_, style, hidden_);
 }
 
 const PlatformModel& PlatformLabView::of(const LabView& view) {
@@ -94,7 +94,7 @@ std::unique_ptr<LabView> PlatformLab::view(const AppState& state) const {
   m.state = state.section<PlatformState>();
   m.run = runOf(state.section<PlatformState>());
   m.index = m.run->indexAt(state.section<PlatformState>().time);
-  return std::make_unique<PlatformLabView>(std::move(m));
+  return std::make_unique<PlatformLabView>(std::move(m), concealed());
 }
 
 void PlatformLab::drawControls(AppState& state, ui::Widgets& widgets) const {

@@ -15,7 +15,8 @@ namespace gimbal::labs::platform {
 
 class PlatformLabView : public LabView {
  public:
-  explicit PlatformLabView(PlatformModel model) : model_(std::move(model)) {}
+  PlatformLabView(PlatformModel model, Readouts hidden)
+      : model_(std::move(model)), hidden_(hidden) {}
   scene::Scene scene(const scene::Camera& camera) const override;
   void drawReadout(const ui::PanelStyle& style) const override;
 
@@ -24,6 +25,7 @@ class PlatformLabView : public LabView {
 
  private:
   PlatformModel model_;
+  Readouts hidden_;
 };
 
 class PlatformLab : public TimedLab<PlatformState> {

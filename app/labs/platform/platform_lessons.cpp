@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "labs/platform/platform_lab.hpp"
+#include "labs/platform/platform_panel.hpp"
 #include "labs/platform/platform_state.hpp"
 #include "labs/state_file.hpp"
 
@@ -132,7 +133,8 @@ std::vector<LessonStep> PlatformLab::lessonSteps() {
        [](AppState& s) { return limitSlider(s.section<PlatformState>()); },
        [this](const AppState& s, const LabView&) {
          servoAnswer(*this, s.section<PlatformState>());
-       }},
+       },
+       kInnerRoll},
   };
 }
 

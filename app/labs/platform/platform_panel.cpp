@@ -69,7 +69,7 @@ void cell(float x, float y, const char* name, double degrees, double rate, const
   }
 }
 
-void drawNow(const PlatformModel& m) {
+void drawNow(const PlatformModel& m, Readouts hidden) {
   const PlatformRun& run = *m.run;
   const PlatformSample& s = m.now();
   const std::size_t i = m.index;
@@ -88,6 +88,11 @@ void drawNow(const PlatformModel& m) {
       cell(left, y, kThreeNames[k], run.threeDeg[k][i], run.threeRateDeg[k][i],
            colorOf(kThreeRoles[k]));
     }
+    if (k == 2 && (hidden & kInnerRoll)) {
+      ImGui::SetCursorPos(ImVec2((left + 205) * uiUnit(), y));
+      ImGui::TextColored(kDim, "inner roll: reveal to see");
+      continue;
+    }
     cell(left + 205, y, kFourNames[k], run.fourDeg[k][i], run.fourRateDeg[k][i],
          colorOf(kFourRoles[k]));
   }
@@ -104,7 +109,7 @@ void drawNow(const PlatformModel& m) {
   }
 }
 
-void drawPlots(const PlatformModel& m) {
+void drawPlots(const PlatformModel& m, Readouts hidden) {
   const PlatformRun& run = *m.run;
   PlotOptions middle = timePlot("|middle| °, lines at 70, 85, 90", m);
   middle.size.y = 80;
@@ -118,6 +123,10 @@ void drawPlots(const PlatformModel& m) {
   threeRates.yMin = 1e-2;
   threeRates.yMax = 1e4;
   plot(threeRates, run.time, seriesOf(run.threeRateDeg, kThreeRoles, kThreeShort));
+  if (hidden & kInnerRoll) {
+    hiddenUntilRevealed("the four gimbals' plots, with the inner roll");
+    return;
+  }
   plot(timePlot("4: °", m), run.time, seriesOf(run.fourDeg, kFourRoles, kFourShort));
   PlotOptions fourRates = threeRates;
   fourRates.title = "4: °/s";
@@ -126,10 +135,10 @@ void drawPlots(const PlatformModel& m) {
 
 }  // namespace
 
-void drawReadout(const PlatformModel& m, const PanelStyle&) {
-  drawNow(m);
+void drawReadout(const PlatformModel& m, const PanelStyle&, Readouts hidden) {
+  drawNow(m, hidden);
   ImGui::Separator();
-  drawPlots(m);
+  drawPlots(m, hidden);
 }
 
 void drawControls(PlatformState& s, Widgets& widgets) {
