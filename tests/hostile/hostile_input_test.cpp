@@ -150,6 +150,11 @@ TEST_F(HostileInput, ControlCharactersAreEscapedInEveryEchoedValue) {
                      "unknown key 'elev\\nation'");
   expectStateRefused(write("scene.json", "{\"scene\": \"a\\u001b[31mred\\r\"}"),
                      "unknown scene 'a\\x1b[31mred\\r'");
+  // fuzz_state's 10-minute run (issue 20): the labs' own names were echoed with dump().
+  expectStateRefused(write("law.json", "{\"control\": {\"law\": \"sig\x7fn-eta\"}}"),
+                     "unknown control.law 'sig\\x7fn-eta'");
+  expectStateRefused(write("path.json", R"({"platform": {"path": [["pitch-over"], 1, 2]}})"),
+                     "unknown platform.path an array");
   expectRefused({"snapshot", "--preset", "gunner\n25", "-o", path("x.png")},
                 "unknown preset 'gunner\\n25'");
   expectRefused({"window", "--preset", "gunner\n25"}, "unknown preset 'gunner\\n25'");

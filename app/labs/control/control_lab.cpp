@@ -84,7 +84,7 @@ void ControlLab::readSection(const nlohmann::json& c, AppState& state) const {
     } else if (law == lawName(ControlLaw::SignEta)) {
       s.law = ControlLaw::SignEta;
     } else {
-      throw StateError("unknown control.law " + law.dump() + "; valid: plain, sign-eta");
+      throw StateError("unknown control.law " + describe(law) + "; valid: plain, sign-eta");
     }
   }
   readIfPresent(c, "h", "control", s.h);

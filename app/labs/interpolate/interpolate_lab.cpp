@@ -67,7 +67,7 @@ void InterpolateLab::readSection(const nlohmann::json& j, AppState& state) const
     const auto found = std::find_if(std::begin(kShowNames), std::end(kShowNames),
                                     [&](const ShowName& n) { return show == n.name; });
     if (found == std::end(kShowNames)) {
-      throw StateError("unknown interpolate.show " + show.dump() +
+      throw StateError("unknown interpolate.show " + describe(show) +
                        "; valid: all, euler, slerp, nlerp");
     }
     s.show = found->show;

@@ -44,7 +44,7 @@ void PlatformLab::readSection(const nlohmann::json& j, AppState& state) const {
     const auto found = std::find_if(std::begin(kPaths), std::end(kPaths),
                                     [&](PlatformPath p) { return path == pathName(p); });
     if (found == std::end(kPaths)) {
-      throw StateError("unknown platform.path " + path.dump() +
+      throw StateError("unknown platform.path " + describe(path) +
                        "; valid: pitch-over, barrel-roll, tumble, rates");
     }
     s.path = *found;
@@ -54,7 +54,7 @@ void PlatformLab::readSection(const nlohmann::json& j, AppState& state) const {
   if (j.contains("view")) {
     const Json& view = j["view"];
     if (view != "three" && view != "four") {
-      throw StateError("unknown platform.view " + view.dump() + "; valid: three, four");
+      throw StateError("unknown platform.view " + describe(view) + "; valid: three, four");
     }
     s.view = view == "three" ? PlatformView::Three : PlatformView::Four;
   }
