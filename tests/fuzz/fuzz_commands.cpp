@@ -14,23 +14,13 @@
 #include "cli/output.hpp"
 #include "cli/simulate.hpp"
 #include "cli/snapshot.hpp"
+#include "fuzz_args.hpp"
 #include "text/printable.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gimbal;
-  std::vector<std::string> args = {"gimbal-lab"};
-  std::string arg;
-  for (std::size_t i = 0; i < size; ++i) {
-    if (data[i] == '\n') {
-      args.push_back(arg);
-      arg.clear();
-    } else {
-      arg += static_cast<char>(data[i]);
-    }
-  }
-  if (!arg.empty()) args.push_back(arg);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
+  std::vector<std::string> args = gimbal::fuzz::argumentsOf({"gimbal-lab"}, data, size);
+  std::vector<char*> argv = gimbal::fuzz::argvOf(args);
 
   cli::captureOutput();
   CLI::App app;

@@ -12,21 +12,11 @@
 #include "cli/convert.hpp"
 #include "cli/errors.hpp"
 #include "cli/output.hpp"
+#include "fuzz_args.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::vector<std::string> args = {"gimbal-lab", "convert"};
-  std::string arg;
-  for (std::size_t i = 0; i < size; ++i) {
-    if (data[i] == '\n') {
-      args.push_back(arg);
-      arg.clear();
-    } else {
-      arg += static_cast<char>(data[i]);
-    }
-  }
-  if (!arg.empty()) args.push_back(arg);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
+  std::vector<std::string> args = gimbal::fuzz::argumentsOf({"gimbal-lab", "convert"}, data, size);
+  std::vector<char*> argv = gimbal::fuzz::argvOf(args);
 
   // The output is kept in cli/output's buffer; the warnings go to std::cerr.
   gimbal::cli::captureOutput();
