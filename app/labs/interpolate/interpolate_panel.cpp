@@ -101,7 +101,7 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
   ImGui::Separator();
   if (hidden & kTurns) {
     // Slerp's |ω| is its whole turn over the duration: the plot's scale would answer.
-    hiddenUntilRevealed("the plots of |ω| and of the angle still to go");
+    hiddenUntilRevealed("the plots");
     return;
   }
   plot(timePlot("|ω|, °/s", m), m.run->time(), shownSeries(m, &PathSeries::speedDeg));

@@ -124,7 +124,7 @@ void drawPlots(const PlatformModel& m, Readouts hidden) {
   threeRates.yMax = 1e4;
   plot(threeRates, run.time, seriesOf(run.threeRateDeg, kThreeRoles, kThreeShort));
   if (hidden & kInnerRoll) {
-    hiddenUntilRevealed("the four gimbals' plots, with the inner roll");
+    hiddenUntilRevealed("the four's plots");
     return;
   }
   plot(timePlot("4: °", m), run.time, seriesOf(run.fourDeg, kFourRoles, kFourShort));
