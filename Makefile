@@ -14,7 +14,7 @@ JOBS ?= $(shell nproc)
 # driven by puppeteer-core from npm, pinned there).
 PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
   libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev python3-glad fonts-dejavu-core \
-  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
+  nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
   ninja-build clang-14 libclang-rt-14-dev python3-scipy emscripten chromium
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.

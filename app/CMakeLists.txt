@@ -35,6 +35,10 @@ file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.
 set(PRESETS_BASE ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_data)
 embed_files(${PRESETS_BASE} gimbal::presets TABLE ${PRESET_FILES})
 file(GLOB_RECURSE LAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/labs/*.cpp)
+# The shipped lesson chapters (docs/lessons.md), compiled in like the presets.
+file(GLOB LESSON_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/lessons/*.toml)
+set(LESSONS_BASE ${CMAKE_CURRENT_BINARY_DIR}/generated/lessons_data)
+embed_files(${LESSONS_BASE} gimbal::lessons_data TABLE ${LESSON_FILES})
 add_library(gimbal_state STATIC
   state/camera_limits.cpp
   state/json_fields.cpp
@@ -45,11 +49,12 @@ target_include_directories(gimbal_state PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gene
 target_link_libraries(gimbal_state
   PUBLIC gimbal_core gimbal_scene gimbal_text nlohmann_json::nlohmann_json
   PRIVATE gimbal_rotation_input)
-add_library(gimbal_labs STATIC ${LAB_SOURCES})
+add_library(gimbal_labs STATIC ${LAB_SOURCES} ${LESSONS_BASE}.cpp)
 gimbal_room(gimbal_labs labs)
+target_include_directories(gimbal_labs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gimbal_labs
   PUBLIC gimbal_core gimbal_state gimbal_scene gimbal_ui gimbal_text nlohmann_json::nlohmann_json
-  PRIVATE gimbal_files)
+  PRIVATE gimbal_files tomlplusplus::tomlplusplus)
 
 # One frame, composed the same way for the window, the browser and snapshot.
 add_library(gimbal_frame STATIC frame/frame_composer.cpp)
@@ -66,6 +71,7 @@ endif()
 # The subcommands, and the executable that runs them.
 add_library(gimbal_cli STATIC
   cli/convert.cpp
+  cli/lessons_command.cpp
   cli/numbers.cpp
   cli/output.cpp
   cli/simulate/control.cpp

@@ -9,6 +9,7 @@
 
 #include "cli/convert.hpp"
 #include "cli/errors.hpp"
+#include "cli/lessons_command.hpp"
 #include "cli/output.hpp"
 #include "cli/simulate.hpp"
 #include "cli/snapshot.hpp"
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   gimbal::cli::addSnapshotCommand(app);
   gimbal::cli::addSimulateCommand(app);
   gimbal::cli::addWindowCommand(app);
+  gimbal::cli::addLessonsCommand(app);
 
   // Options without a command are the window's: `gimbal-lab --preset gunner-80`.
   std::vector<char*> args(argv, argv + argc);

@@ -2,6 +2,7 @@
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(CLI11 2 REQUIRED CONFIG)
+find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PNG REQUIRED)

@@ -21,6 +21,10 @@ file(MAKE_DIRECTORY ${WEB_INCLUDE_LINKS})
 file(CREATE_LINK /usr/include/nlohmann ${WEB_INCLUDE_LINKS}/nlohmann SYMBOLIC)
 add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
 target_include_directories(nlohmann_json::nlohmann_json SYSTEM INTERFACE ${WEB_INCLUDE_LINKS})
+# toml++ the same way, header-only here (the desktop links Debian's libtomlplusplus).
+file(CREATE_LINK /usr/include/toml++ ${WEB_INCLUDE_LINKS}/toml++ SYMBOLIC)
+add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
+target_include_directories(tomlplusplus::tomlplusplus SYSTEM INTERFACE ${WEB_INCLUDE_LINKS})
 
 # ImGui's core and its GLFW and OpenGL3 backends, which know Emscripten's GLFW and WebGL2.
 add_library(gimbal_imgui STATIC

@@ -11,6 +11,7 @@
 
 #include "cli/errors.hpp"
 #include "cli/image_size.hpp"
+#include "cli/lesson_chapters.hpp"
 #include "cli/numbers.hpp"
 #include "cli/output.hpp"
 #include "files/atomic_file.hpp"
@@ -37,6 +38,8 @@ struct Options {
   std::optional<int> width, height;
   std::optional<std::string> screenshotDir;
   bool listPresets = false;
+  std::vector<std::string> lessons;
+  bool lessonsOnly = false;
 };
 
 [[noreturn]] void exitForUsage(const std::string& message) {
@@ -123,6 +126,8 @@ void runWindowCommand(const Options& opt) {
   w.benchFrames = opt.benchFrames.value_or(0);
   w.screenshotDir = opt.screenshotDir.value_or("");
   w.newStateFile = newStateFile;
+  if (opt.lessonsOnly && opt.lessons.empty()) throw UsageError("--lessons-only needs --lessons FILE");
+  if (!opt.lessons.empty()) w.lessons = lessonChapters(opt.lessons, opt.lessonsOnly);
   if (opt.stateFile) {
     w.statePath = *opt.stateFile;
   } else if (const std::string dir = window::configDirectory(); !dir.empty()) {
@@ -159,6 +164,10 @@ void addWindowCommand(CLI::App& app) {
       ->check(wholeNumber<int>());
   cmd->add_option("--screenshot-dir", opt->screenshotDir,
                   "where F12 saves screenshots (default: the current directory)");
+  cmd->add_option("--lessons", opt->lessons,
+                  "a lesson file of your own (docs/lessons.md), after the built-in lessons; "
+                  "may be given more than once");
+  cmd->add_flag("--lessons-only", opt->lessonsOnly, "only the --lessons files' steps");
   cmd->add_flag("--list-presets", opt->listPresets, "list the presets and exit");
   cmd->footer(R"(The window shows the same pixels as `gimbal-lab snapshot` for the same state and
 size. F1 lists the keyboard shortcuts. The layout (size, position, font scale, theme,
@@ -169,6 +178,7 @@ EXAMPLES
   gimbal-lab
   gimbal-lab --preset gunner-80
   gimbal-lab window --preset gimbal-zyx-lock --scale 1.5
+  gimbal-lab window --lessons my-lessons.toml --lessons-only
   xvfb-run -a gimbal-lab window --preset gunner-80 --frames 5 --screenshot out.png)");
   cmd->callback([opt] { runWindowCommand(*opt); });
   // `gimbal-lab` alone opens the window with its defaults.

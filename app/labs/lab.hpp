@@ -1,6 +1,7 @@
 // A lab: one topic of the course, with everything that is its own in app/labs/<name>/:
 // its state section and JSON, its scene, its panel, its camera presets, its sweep, its
-// time stepping and its lesson steps. The rest of the app (the window, `snapshot`, the
+// time stepping, its readouts and its lessons' activities (its lesson steps are data:
+// assets/lessons/). The rest of the app (the window, `snapshot`, the
 // state file) reaches a lab only through this interface and the registry (registry.hpp).
 #pragma once
 
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "labs/readout.hpp"
 #include "scene/scene.hpp"
 #include "state/state.hpp"
 #include "ui/widgets.hpp"
@@ -67,11 +69,6 @@ struct StepInput {
   std::optional<Ray> drag;                           // the ray under a left-drag
 };
 
-// The readouts of a lab's view that give a lesson's answer away, as bit flags each lab
-// defines for itself (gunner::kDofReadout, ...). While that question is open and its
-// answer unrevealed the view hides them, in the panel and in the scene.
-using Readouts = unsigned;
-
 // What a lab shows for one state: the lab derives its core model once, and the scene, the
 // readout panel and the lesson answers all read that model.
 class LabView {
@@ -83,18 +80,14 @@ class LabView {
   virtual void drawReadout(const ui::PanelStyle& style) const = 0;
 };
 
-struct LessonStep {
-  const char* chapter;
-  const char* title;
-  const char* question;
-  std::function<void(AppState&)> setUp;
-  // Live readouts and controls shown with the question (may be empty); returns whether
-  // they changed the state.
-  std::function<bool(AppState&)> controls;
-  // The answer, from the live model (the view of the step's own lab).
-  std::function<void(const AppState&, const LabView&)> answer;
-  // The lab's readouts that show the answer: hidden until it is revealed.
-  Readouts conceals = 0;
+// What a lesson step can ask of its lab beyond a state (a lesson file's `activity`): a set-up
+// of the lab's own (a target that starts to slide, an exercise's pass) and live controls
+// drawn with the question.
+struct LessonActivity {
+  std::string name;         // "slide": as lesson files name it
+  std::string description;  // one line, for `gimbal-lab lessons readouts`
+  std::function<void(AppState&)> setUp;     // after the step's state; may be empty
+  std::function<bool(AppState&)> controls;  // returns whether they changed the state; may be empty
 };
 
 class Lab {
@@ -141,7 +134,9 @@ class Lab {
   // Stops what runs (on reset, load and scene changes).
   virtual void stop() {}
 
-  virtual std::vector<LessonStep> lessonSteps() = 0;
+  // Its public vocabulary: what its panel, scene and plots show, by name, for lesson files.
+  virtual std::vector<Readout> readouts() const = 0;
+  virtual std::vector<LessonActivity> lessonActivities() { return {}; }
 
   // The camera a scene of `state` is seen through: the state's own, or the automatic one.
   scene::Camera cameraFor(const AppState& state, float aspect) const {

@@ -1,20 +1,25 @@
 #include "labs/lessons.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace gimbal::labs {
 
-Lessons::Lessons(Labs& labs) : labs_(labs) {
-  for (const auto& lab : labs.all()) {
-    for (LessonStep& step : lab->lessonSteps()) steps_.push_back({lab.get(), std::move(step)});
+Lessons::Lessons(Labs& labs, std::vector<LessonChapter> chapters) : labs_(labs) {
+  for (LessonChapter& chapter : chapters) {
+    for (LessonStepSource& step : chapter.steps) {
+      Lab* lab = &labs.of(step.lab);
+      steps_.push_back({lab, std::move(step)});
+    }
   }
+  if (steps_.empty()) throw std::logic_error("no lesson steps");
 }
 
 void Lessons::concealAnswers() {
   const bool asking = active_ && !revealed_ && !ended_;
   for (const auto& lab : labs_.all()) {
-    lab->conceal(asking && lab.get() == &stepLab() ? current().conceals : 0);
+    lab->conceal(asking && lab.get() == &stepLab() ? concealedFlags(current(), stepLab()) : 0);
   }
 }
 
@@ -42,7 +47,12 @@ void Lessons::go(int step, AppState& state) {
   revealed_ = false;
   ended_ = false;
   for (const auto& lab : labs_.all()) lab->stop();
-  current().setUp(state);
+  setUpError_.clear();
+  try {
+    setUpStep(current(), labs_, state);
+  } catch (const std::exception& e) {
+    setUpError_ = e.what();  // a teacher's file was checked on loading; a bug if it shows
+  }
   concealAnswers();
 }
 
@@ -81,12 +91,12 @@ bool Lessons::drawIndex(AppState& state) {
   ImGui::SetNextItemWidth(-1.0f);
   bool chosen = false;
   if (ImGui::BeginCombo("##lesson index", preview.c_str())) {
-    const char* chapter = nullptr;
+    const std::string* chapter = nullptr;
     for (int i = 0; i < stepCount(); ++i) {
-      const LessonStep& s = steps_[static_cast<std::size_t>(i)].step;
-      if (!chapter || std::string(chapter) != s.chapter) {
-        chapter = s.chapter;
-        ImGui::TextDisabled("%s", chapter);
+      const LessonStepSource& s = steps_[static_cast<std::size_t>(i)].step;
+      if (!chapter || *chapter != s.chapter) {
+        chapter = &s.chapter;
+        ImGui::TextDisabled("%s", chapter->c_str());
       }
       const std::string label = std::to_string(i + 1) + ". " + s.title;
       if (ImGui::Selectable(label.c_str(), active_ && !ended_ && i == step_)) {
@@ -99,7 +109,15 @@ bool Lessons::drawIndex(AppState& state) {
   return chosen;
 }
 
-bool Lessons::draw(AppState& state, const LabView& view, const ui::PanelStyle& style, bool& open) {
+std::string Lessons::prose(const Prose& prose, const AppState& state) const {
+  try {
+    return renderStepProse(current(), prose, stepLab(), state, labs_);
+  } catch (const std::exception& e) {
+    return std::string("(") + e.what() + ")";
+  }
+}
+
+bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   bool changed = false;
   if (!ImGui::CollapsingHeader("Lessons", &open, ImGuiTreeNodeFlags_DefaultOpen)) {
     if (!open) {
@@ -126,21 +144,32 @@ bool Lessons::draw(AppState& state, const LabView& view, const ui::PanelStyle& s
     return changed;
   }
   const Entry& entry = steps_[static_cast<std::size_t>(step_)];
-  const LessonStep& s = entry.step;
-  ImGui::TextDisabled("%s, step %d of %d", s.chapter, step_ + 1, stepCount());
+  const LessonStepSource& s = entry.step;
+  ImGui::TextDisabled("%s, step %d of %d", s.chapter.c_str(), step_ + 1, stepCount());
   if (style.bigFont) ImGui::PushFont(style.bigFont);
-  ImGui::TextUnformatted(s.title);
+  ImGui::TextUnformatted(s.title.c_str());
   if (style.bigFont) ImGui::PopFont();
-  ui::wrapped(ui::kQuestion, "%s", s.question);
+  ui::wrapped(ui::kQuestion, "%s", prose(s.question.prose, state).c_str());
   const bool ownLab = entry.lab == &labs_.of(state.lab);
-  if (!ownLab) {
+  if (!setUpError_.empty()) {
+    ui::wrapped(ui::kFail, "This step could not be set up: %s", setUpError_.c_str());
+  } else if (!ownLab) {
     ui::wrapped(ui::kFail, "This step is in the %s: press \"set up again\".", entry.lab->title());
-  } else if (s.controls) {
-    changed |= s.controls(state);
+  } else {
+    if (!s.live.text.empty()) ui::wrapped(ui::kDim, "%s", prose(s.live.prose, state).c_str());
+    for (const LessonActivity& a : entry.lab->lessonActivities()) {
+      if (a.name == s.activity && a.controls) changed |= a.controls(state);
+    }
   }
   ImGui::Separator();
   if (revealed_ && ownLab) {
-    s.answer(state, view);
+    try {
+      for (const AnswerText& p : renderAnswer(s, *entry.lab, state, labs_)) {
+        ui::wrapped(p.warning ? ui::kFail : ui::kAnswer, "%s", p.text.c_str());
+      }
+    } catch (const std::exception& e) {
+      ui::wrapped(ui::kFail, "The answer cannot be shown: %s", e.what());
+    }
   } else if (ImGui::Button("reveal the answer (Enter)")) {
     reveal();
     changed = true;  // the readouts it hid show from this frame on

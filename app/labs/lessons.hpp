@@ -1,22 +1,25 @@
-// The lessons: every lab's lesson steps, in the registry's order. A step sets up the
-// scene, asks the lecture's guiding question and reveals the answer from the live model;
-// until then the readouts that give the answer away stay hidden.
+// The lessons: the lesson files' steps (lesson_file.hpp), chapter by chapter. A step sets up
+// the scene, asks the lecture's guiding question and reveals the answer from the live
+// readouts; until then the readouts that give the answer away stay hidden.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "labs/lesson_file.hpp"
 #include "labs/registry.hpp"
 
 namespace gimbal::labs {
 
 class Lessons {
  public:
-  explicit Lessons(Labs& labs);
+  // The chapters' steps in order, each checked against `labs` (checkLessons).
+  explicit Lessons(Labs& labs, std::vector<LessonChapter> chapters = builtinLessons());
 
   int stepCount() const { return static_cast<int>(steps_.size()); }
   int step() const { return step_; }
   const Lab& stepLab() const { return *steps_[static_cast<std::size_t>(step_)].lab; }
-  const LessonStep& current() const { return steps_[static_cast<std::size_t>(step_)].step; }
+  const LessonStepSource& current() const { return steps_[static_cast<std::size_t>(step_)].step; }
   // A step is set up and its question open (from open() or go() until close()).
   bool active() const { return active_; }
   bool revealed() const { return revealed_; }
@@ -36,19 +39,21 @@ class Lessons {
   void previous(AppState& state);
   void reveal();
 
-  // Draws the lessons' section of the sidebar; `view` is the view of `state`. Returns
-  // whether its controls changed the state; clears `open` when the user closes it.
-  bool draw(AppState& state, const LabView& view, const ui::PanelStyle& style, bool& open);
+  // Draws the lessons' section of the sidebar. Returns whether its controls changed the
+  // state; clears `open` when the user closes it.
+  bool draw(AppState& state, const ui::PanelStyle& style, bool& open);
 
  private:
   struct Entry {
     Lab* lab;
-    LessonStep step;
+    LessonStepSource step;
   };
 
   // Each lab hides what the open question's answer is, and nothing else.
   void concealAnswers();
   bool drawIndex(AppState& state);
+  // The step's prose as it reads in `state`, or what went wrong with it.
+  std::string prose(const Prose& prose, const AppState& state) const;
 
   Labs& labs_;
   std::vector<Entry> steps_;
@@ -58,6 +63,7 @@ class Lessons {
   bool scrollToStep_ = false;  // set up or revealed since the last draw
   bool revealed_ = false;
   bool ended_ = false;
+  std::string setUpError_;  // why the step could not be set up; empty when it was
 };
 
 }  // namespace gimbal::labs

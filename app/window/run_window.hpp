@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "labs/lesson_file.hpp"
 #include "state/state.hpp"
 
 namespace gimbal::window {
@@ -20,6 +21,7 @@ struct WindowOptions {
   std::string screenshot;
   int benchFrames = 0;        // > 0: render this many frames and print frame times
   std::string screenshotDir;  // where F12 writes; empty: the current directory
+  std::vector<labs::LessonChapter> lessons = labs::builtinLessons();  // the lessons panel's
 };
 
 // The message printed, exactly, when there is no display to open a window on.

@@ -45,7 +45,7 @@ WindowApp::WindowApp(const WindowOptions& options, Host& host)
       state_(options.state),
       initial_(options.state),
       lastValid_(options.state),
-      lessons_(labs_),
+      lessons_(labs_, options.lessons),
       files_(options.statePath, options.screenshotDir) {
   if (state_.camera) cameraView_.reset();
 }
@@ -196,7 +196,7 @@ bool WindowApp::drawPanels(const labs::LabView& view) {
   panelOptions.widgetRects = host_.publishesWidgetRects() ? &widgetRects_ : nullptr;
   panelOptions.copyLink = host_.hasCopyLinkButton();
   panelOptions.lessonsOpen = &showLessons_;
-  panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, view, style, open); };
+  panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, style, open); };
   const labs::PanelResult result =
       labs::drawSidebar(frame_, state_, labs_, view, style.bigFont, panelOptions);
   for (ui::Command command : result.commands) perform(command);

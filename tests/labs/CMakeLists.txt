@@ -10,3 +10,5 @@ gimbal_gtest(labs_tests cpu
           control_lab_test.cpp lessons_test.cpp interpolate_lab_test.cpp platform_lab_test.cpp
           new_lab_test.cpp finite_numbers_test.cpp
   LIBS gimbal_labs gimbal_throwaway_lab)
+target_compile_definitions(labs_tests PRIVATE
+  THROWAWAY_LESSONS="${CMAKE_CURRENT_SOURCE_DIR}/throwaway/throwaway.toml")

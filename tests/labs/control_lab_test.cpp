@@ -1,6 +1,7 @@
 // The attitude-control lab without GL: its state section, its cached runs against fresh
 // runs of the core, the lessons' numbers from the live runs (docs/math.md §5),
 // its play, and what its scene shows.
+#include "lesson_step.hpp"
 #include "labs/control/control_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -277,12 +278,8 @@ TEST(ControlRuns, TheTurnLeftToGoIsTheLongWayForThePlainLaw) {
 
 // Sets up the lesson step with this title, as the lessons panel does.
 AppState setUpStep(const std::string& title) {
-  ControlLab owner;
-  AppState s;
-  for (LessonStep& step : owner.lessonSteps()) {
-    if (step.title == title) step.setUp(s);
-  }
-  EXPECT_EQ(s.lab, "control") << "no step " << title;
+  const AppState s = test::lessonStepState(title);
+  EXPECT_EQ(s.lab, "control") << title;
   return s;
 }
 

@@ -1,6 +1,7 @@
 // The interpolation lab without GL: its state section, its kept run and the attitudes it
 // shows against the core, the lessons' numbers from the live paths, its play, and what its
 // scene draws (slerp's trails are circles about its axis, the Euler path's are not).
+#include "lesson_step.hpp"
 #include "labs/interpolate/interpolate_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -184,13 +185,8 @@ TEST(InterpolateScene, OnePathAtATimeDrawsOnlyItsBodyAndTrails) {
 
 // Sets up the lesson step with this title, as the lessons panel does.
 AppState setUpStep(const std::string& title) {
-  InterpolateLab owner;
-  AppState s;
-  for (LessonStep& step : owner.lessonSteps()) {
-    if (step.title == title) step.setUp(s);
-  }
-  EXPECT_EQ(s.lab, "interpolate") << "no step " << title;
-  EXPECT_NO_THROW(labs::validateState(s));
+  const AppState s = test::lessonStepState(title);
+  EXPECT_EQ(s.lab, "interpolate") << title;
   return s;
 }
 

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -57,20 +59,27 @@ class LessonSteps : public test::BareImGui {
   // What the lab's views hide now.
   Readouts hidden() const { return labs.of(s.lab).concealed(); }
 
-  // Reveals the answer and returns its text as the panel draws it.
-  std::string answer() {
-    lessons.reveal();
-    EXPECT_EQ(hidden(), 0u);
+  // The lessons panel's paragraphs as it draws them: the question, and the answer once
+  // revealed.
+  std::string lessonPanel() {
     ui::Transcript transcript;
     ImGui::NewFrame();
     ImGui::Begin("lesson");
-    const std::unique_ptr<LabView> view = labs.of(s.lab).view(s);
-    lessons.current().answer(s, *view);
+    bool open = true;
+    lessons.draw(s, {}, open);
     ImGui::End();
     ImGui::Render();
-    // Never a negative zero.
-    EXPECT_EQ(transcript.text().find("-0.000"), std::string::npos) << transcript.text();
     return transcript.text();
+  }
+
+  // Reveals the answer and returns the panel's text, the answer's paragraphs last.
+  std::string answer() {
+    lessons.reveal();
+    EXPECT_EQ(hidden(), 0u);
+    const std::string text = lessonPanel();
+    // Never a negative zero.
+    EXPECT_EQ(text.find("-0.000"), std::string::npos) << text;
+    return text;
   }
 
   // What the frame shows now: the lab's readout as ImGui logs its text, and the scene's
@@ -98,6 +107,86 @@ class LessonSteps : public test::BareImGui {
 };
 
 #define EXPECT_SAYS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
+// Whether `text` is specific enough to give a value away when found in a frame's text: not
+// "1" or "0.000", which any frame holds.
+bool telling(const std::string& text) {
+  return text.size() >= 4 && text.find_first_not_of("-+0.1") != std::string::npos;
+}
+
+// The texts a concealed readout's value would be recognised by: as the step's answer
+// prints it, and with 1 to 4 decimals; each number of a vector or matrix on its own.
+std::set<std::string> valueTexts(const LessonStepSource& step, const std::string& name,
+                                 const ReadoutValue& value) {
+  std::vector<ReadoutFormat> formats;
+  for (const AnswerParagraph& p : step.answer) {
+    for (const Placeholder& placeholder : p.prose.prose.placeholders) {
+      if (placeholder.ref.readout == name && placeholder.ref.state.empty()) {
+        formats.push_back(placeholder.format);
+      }
+    }
+  }
+  for (const char* f : {".1f", ".2f", ".3f", ".4f"}) formats.push_back(*parseReadoutFormat(f));
+  std::vector<ReadoutValue> numbers;
+  if (const auto* m = std::get_if<Eigen::MatrixXd>(&value)) {
+    for (Eigen::Index i = 0; i < m->size(); ++i) numbers.emplace_back((*m)(i));
+  } else {
+    numbers.push_back(value);
+  }
+  std::set<std::string> texts;
+  for (const ReadoutValue& v : numbers) {
+    if (const auto* words = std::get_if<std::string>(&v)) {
+      if (words->size() >= 4) texts.insert(*words);
+      continue;
+    }
+    for (const ReadoutFormat& f : formats) {
+      const std::string text = formatReadout(v, f);
+      if (telling(text)) texts.insert(text);
+    }
+  }
+  return texts;
+}
+
+// Issue 21: in every shipped step, before the answer is revealed nothing the frame shows
+// (the readout panel with its plots' captions, the scene's labels, the lessons panel) holds
+// a concealed readout's value in any format; once revealed, the answer prints them.
+TEST_F(LessonSteps, NoStepShowsAConcealedReadoutBeforeTheReveal) {
+  int concealing = 0;
+  for (int i = 0; i < lessons.stepCount(); ++i) {
+    lessons.go(i, s);
+    const LessonStepSource& step = lessons.current();
+    SCOPED_TRACE(step.title);
+    if (step.conceal.empty()) continue;
+    ++concealing;
+    EXPECT_NE(hidden(), 0u);
+    const std::string before = shown() + "\n" + lessonPanel();
+    const std::vector<Readout> readouts = lessons.stepLab().readouts();
+    // A concealed value that equals a shown one cannot be hidden, nor does it answer
+    // anything: the worked example's ε1 = 0.5 and ε4 = 0.866 are also entries of its R.
+    std::set<std::string> shownTexts;
+    for (const Readout& r : readouts) {
+      if (std::find(step.conceal.begin(), step.conceal.end(), r.name) != step.conceal.end()) {
+        continue;
+      }
+      const std::set<std::string> texts = valueTexts(step, r.name, r.value(s));
+      shownTexts.insert(texts.begin(), texts.end());
+    }
+    for (const std::string& name : step.conceal) {
+      const Readout* r = findReadout(readouts, name);
+      ASSERT_NE(r, nullptr) << name;
+      for (const std::string& text : valueTexts(step, name, r->value(s))) {
+        if (shownTexts.count(text)) continue;
+        EXPECT_EQ(before.find(text), std::string::npos)
+            << name << " = " << text << " shows before the reveal:\n"
+            << before;
+      }
+    }
+    const std::vector<AnswerText> expected = renderAnswer(step, lessons.stepLab(), s, labs);
+    const std::string after = answer();
+    for (const AnswerText& p : expected) EXPECT_SAYS(after, p.text);
+  }
+  EXPECT_GE(concealing, 10);
+}
 
 // Issue 21: before the answer is revealed, nothing the frame shows answers the question
 // (the panel, its plots' captions and the scene's labels); after it, the same readouts are
@@ -160,7 +249,7 @@ TEST_F(LessonSteps, TwentyFiveOrEightyTheTargetSlidesAcrossTheSightAtTenDegreesP
 TEST_F(LessonSteps, StraightUpHidesTheDofUntilRevealedAndAnswersOne) {
   go("Straight up");
   EXPECT_EQ(s.section<GunnerState>().elevationDeg, 90.0);
-  EXPECT_EQ(hidden(), gunner::kDofReadout);
+  EXPECT_EQ(hidden(), gunner::kDofReadout | gunner::kRateFactor);
   const std::string text = answer();
   const GunnerMount m{deg2rad(s.section<GunnerState>().azimuthDeg), deg2rad(90.0)};
   EXPECT_EQ(m.effectiveDof(), 1);
@@ -257,7 +346,7 @@ TEST_F(LessonSteps, TheWorkedExampleUsesTheNearestRotationAsConvertDoes) {
   const RobustExtraction nearest = fromActiveRobust(nearestRotation(slide));
   EXPECT_NEAR(nearest.params.eps.x(), 0.5008573, 1e-7);
   EXPECT_SAYS(text, "ε = (0.5009, 0.0000, 0.0000, 0.8655)");
-  EXPECT_SAYS(text, "4εi² = 1.0034, 0.0000, 0.0000, 2.9966");
+  EXPECT_SAYS(text, "4εi² = (1.0034, 0.0000, 0.0000, 2.9966)");
   EXPECT_SAYS(text, "the largest is 4ε4²");
   // The exact 60° turn: (0.5, 0, 0, 0.8660254).
   EXPECT_SAYS(text, "ε = (0.5000, 0.0000, 0.0000, 0.8660)");
@@ -295,12 +384,12 @@ TEST_F(LessonSteps, TheTrapsBetweenToolsHideTheOtherToolsAndAnswerWithEigensOwnN
   const auto triple = [](const Eigen::Vector3d& radians) {
     const Eigen::Vector3d d = rad2deg(1.0) * radians;
     char text[96];
-    std::snprintf(text, sizeof text, "(%.1f°, %.1f°, %.1f°)", d[0], d[1], d[2]);
+    std::snprintf(text, sizeof text, "(%.1f, %.1f, %.1f)°", d[0], d[1], d[2]);
     return std::string(text);
   };
   const std::string text = answer();
   EXPECT_SAYS(text, "only α−γ = 25.0° is determined");
-  EXPECT_SAYS(text, "'ZYX' [40, 90, 15] is this R, and so is 'xyz' [15, 90, 40]");
+  EXPECT_SAYS(text, "'ZYX' (40, 90, 15) is this R, and so is 'xyz' (15, 90, 40)");
   const Eigen::Matrix3d lower = eulerToMatrix(*EulerSequence::parse("zyx"), a);
   EXPECT_SAYS(text, format("is another rotation, %.1f° away", degreesBetween(R, lower)));
   EXPECT_SAYS(text, "R.eulerAngles(2, 1, 0) returns " + triple(R.eulerAngles(2, 1, 0)));
@@ -327,8 +416,12 @@ TEST_F(LessonSteps, RatesNearLockHidesTheFactorAndAnswersFromTheRun) {
   const std::string text = answer();
   const double omega = s.section<RatesState>().omegaDegPerS.norm();
   EXPECT_SAYS(text, format("|ω| = %.2f °/s", omega));
-  // docs/math.md §4's table.
-  EXPECT_SAYS(text, "0.71, 40.5, 405 and 4051 rad/s");
+  // docs/math.md §4's table: α̇ = r sin γ / cos β for r = 1 rad/s, γ = 45°.
+  std::string table = "(";
+  for (double beta : {0.0, 89.0, 89.9, 89.99}) {
+    table += format(table.size() > 1 ? ", %.4g" : "%.4g", std::sin(deg2rad(45)) / std::cos(deg2rad(beta)));
+  }
+  EXPECT_SAYS(text, table + ") rad/s at β = 0°, 89°, 89.9° and 89.99°");
 }
 
 TEST_F(LessonSteps, WhichOneWentWrongHidesTheErrorsAndNamesTheEulerIntegration) {
@@ -417,8 +510,8 @@ TEST_F(LessonSteps, ASmallKdDrainsVSlowlyAndSettlesLater) {
       lab.run(reference, s.section<ControlState>().law)->settledFrom(1.0);
   ASSERT_TRUE(slow && fast);
   EXPECT_GT(*slow, *fast);
-  EXPECT_SAYS(text, format("within 1° from %.1f s", *slow));
-  EXPECT_SAYS(text, format("within 1° from %.1f s", *fast));
+  EXPECT_SAYS(text, format("within 1° from t = %.1f s", *slow));
+  EXPECT_SAYS(text, format("within 1° from t = %.1f s", *fast));
 }
 
 // --- interpolation ------------------------------------------------------------------------
@@ -436,14 +529,14 @@ TEST_F(LessonSteps, TheLongWayRoundHidesHowFarEachPathTurnsUntilRevealed) {
 TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
   s = labs::stateFromJson(presetJson("gunner-80"), AppState{});
   lessons.open(s);
-  EXPECT_STREQ(lessons.current().title, "25° or 80°?");
+  EXPECT_EQ(lessons.current().title, "25° or 80°?");
   EXPECT_EQ(s.section<GunnerState>().elevationDeg,
             25.0);  // the question's 25°, not the preset's 80°
 
   s = labs::stateFromJson(presetJson("gimbal-zyx"), AppState{});
   lessons.open(s);
   EXPECT_STREQ(lessons.stepLab().name(), "gimbal");
-  EXPECT_STREQ(lessons.current().title, "β = 90°");
+  EXPECT_EQ(lessons.current().title, "β = 90°");
   EXPECT_EQ(s.section<GimbalState>().betaDeg, 90.0);
 
   // Reopened in the same scene, it goes on where it was.
@@ -457,7 +550,7 @@ TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
 
 TEST_F(LessonSteps, OnlyTheStepsOwnLabHidesAndRevealOrCloseShowsAll) {
   go("Straight up");
-  EXPECT_EQ(labs.of("gunner").concealed(), gunner::kDofReadout);
+  EXPECT_EQ(labs.of("gunner").concealed(), gunner::kDofReadout | gunner::kRateFactor);
   for (const auto& lab : labs.all()) {
     if (lab->name() != std::string_view("gunner")) {
       EXPECT_EQ(lab->concealed(), 0u) << lab->name();

@@ -48,9 +48,11 @@ TEST(NewLab, ItsSectionIsReadWrittenAndCheckedByTheStateFile) {
   EXPECT_THROW(stateFromJson(R"({"scene": "throwaway"})", AppState{}), StateError);
 }
 
-TEST(NewLab, ItsLessonStepComesLastAndSetsItUp) {
+TEST(NewLab, ItsLessonFileLoadsAfterTheBuiltInStepsSetsItUpAndAnswersFromItsReadout) {
   auto labs = labsWithThrowaway();
-  Lessons lessons(*labs);
+  std::vector<LessonChapter> chapters = builtinLessons();
+  chapters.push_back(loadLessonFile(THROWAWAY_LESSONS, *labs));
+  Lessons lessons(*labs, chapters);
   Labs builtIn;
   EXPECT_EQ(lessons.stepCount(), Lessons(builtIn).stepCount() + 1);
   AppState s;
@@ -59,6 +61,12 @@ TEST(NewLab, ItsLessonStepComesLastAndSetsItUp) {
   EXPECT_EQ(s.lab, "throwaway");
   EXPECT_EQ(s.section<ThrowawayState>().angleDeg, 42.0);
   EXPECT_NO_THROW(validateState(s, *labs));
+  const std::vector<AnswerText> answer = renderAnswer(lessons.current(), lessons.stepLab(), s, *labs);
+  ASSERT_EQ(answer.size(), 1u);
+  EXPECT_EQ(answer[0].text, "42°");
+  // Without the lab registered, the file names an unknown lab.
+  Labs without;
+  EXPECT_THROW(loadLessonFile(THROWAWAY_LESSONS, without), LessonFileError);
 }
 
 class NewLabPanels : public test::BareImGui {};

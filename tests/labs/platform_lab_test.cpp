@@ -1,6 +1,7 @@
 // The platform lab without GL: its state section, its kept run against a fresh core run bit
 // for bit, the presets' claims (the lamp on platform-pitch-over, the lock on platform-lock),
 // the lessons' numbers, its play, and what its scene draws.
+#include "lesson_step.hpp"
 #include "labs/platform/platform_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -162,13 +163,8 @@ TEST(PlatformScene, TheClusterStaysFixedAndTheRingsMoveWithTime) {
 
 // Sets up the lesson step with this title, as the lessons panel does.
 AppState setUpStep(const std::string& title) {
-  PlatformLab owner;
-  AppState s;
-  for (LessonStep& step : owner.lessonSteps()) {
-    if (step.title == title) step.setUp(s);
-  }
-  EXPECT_EQ(s.lab, "platform") << "no step " << title;
-  EXPECT_NO_THROW(labs::validateState(s));
+  const AppState s = test::lessonStepState(title);
+  EXPECT_EQ(s.lab, "platform") << title;
   return s;
 }
 

@@ -53,7 +53,8 @@ class ControlLab : public TimedLab<ControlState> {
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
+  std::vector<LessonActivity> lessonActivities() override;
 
   // The whole run of `state`'s settings under `law`, from the cache.
   std::shared_ptr<const ControlRun> run(const ControlState& state, ControlLaw law) const;

@@ -1,8 +1,8 @@
-// The attitude-control lab's lesson steps: V never increases, yet the body unwinds; how
-// far each law turns from 350°; and a small K_d. Each sets up the scene, asks its question
-// and answers it from the live runs.
+// The attitude-control lab's lesson vocabulary: its readouts of the run (V and dV/dt, how far
+// the body turns, η_e at the start and end, when it settles) and the K_d slider of its
+// lessons. The steps themselves are assets/lessons/06-control.toml.
 #include <cmath>
-#include <cstdio>
+#include <optional>
 #include <string>
 
 #include "labs/control/control_lab.hpp"
@@ -19,22 +19,6 @@ using namespace gimbal::ui;
 // Within this many degrees of the law's target a run counts as settled.
 constexpr double kSettledDeg = 1.0;
 
-// §5's example (the state's defaults), shown from the start.
-ControlState& exampleAt(AppState& s) {
-  s.lab = ControlLab::kName;
-  s.camera.reset();
-  s.section<ControlState>() = ControlState{};
-  return s.section<ControlState>();
-}
-
-// "12.3 s", or "not within the run".
-std::string timeText(const std::optional<double>& t) {
-  if (!t) return "not within the run";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f s", *t);
-  return text;
-}
-
 // The first time V is at most `fraction` of V(0); V never increases, so it stays there.
 std::optional<double> timeToFall(const ControlRun& run, double fraction) {
   for (std::size_t i = 0; i < run.V.size(); ++i) {
@@ -47,66 +31,6 @@ double steepestFall(const ControlRun& run) {
   double steepest = 0.0;
   for (double v : run.Vdot) steepest = std::min(steepest, v);
   return steepest;
-}
-
-void lyapunovAnswer(const ControlModel& m) {
-  const ControlRun& run = *m.run;
-  wrapped(kAnswer,
-          "V falls from %.3f to %.5f and never rises (its largest rise in one step: %.2g), yet "
-          "the body turns %.1f° to undo an error of %.1f°.",
-          run.V.front(), run.V.back(), run.result.maxLyapunovIncrease, run.turnedDeg.back(),
-          errorDegrees(run.sample(0)));
-  wrapped(kAnswer,
-          "LaSalle: dV/dt = 0 where ω = 0, but a moment at rest is not enough (at t = 0 the "
-          "body is at rest and u is not 0). A motion that stays where dV/dt = 0 has ω = 0 "
-          "throughout, so ω̇ = 0, so u = 0, so ε_e = 0: η_e → ±1. Both are the desired "
-          "attitude (φ = 0 or 360°), but V's potential k[ε_eᵀε_e + (η_e − 1)²] is 0 at "
-          "η_e = +1 and 4k at η_e = −1.");
-  if (run.law == ControlLaw::Plain) {
-    wrapped(kAnswer,
-            "Starting at η_e = %.3f, V(0) = %.3f is near that top (4k = %.1f): V only goes "
-            "down by taking η_e to +1, the long way round.",
-            run.eta.front(), run.V.front(), 4 * m.state.k);
-  } else {
-    wrapped(kAnswer,
-            "With sign(η_e), V measures the error to η_e = sign(η_e) instead: V(0) = %.4f, "
-            "and η_e settles at %.3f.",
-            run.V.front(), run.eta.back());
-  }
-}
-
-void turnAnswer(const ControlLab& lab, const ControlState& s) {
-  const std::shared_ptr<const ControlRun> plain = lab.run(s, ControlLaw::Plain);
-  const std::shared_ptr<const ControlRun> sign = lab.run(s, ControlLaw::SignEta);
-  wrapped(kAnswer,
-          "By the end of the %.0f s run (the integral of |ω|) the plain law turns the body %.1f°, "
-          "sign(η_e) %.1f°.",
-          s.duration, plain->turnedDeg.back(), sign->turnedDeg.back());
-  wrapped(kAnswer,
-          "350° one way is %.1f° the other. The plain law drives η_e from %.3f through 0 to "
-          "%.3f: all the way round. sign(η_e) drives it to %.3f: the same attitude, the short "
-          "way.",
-          errorDegrees(plain->sample(0)), plain->eta.front(), plain->eta.back(), sign->eta.back());
-}
-
-void dampingLine(const char* what, const ControlState& s, const ControlRun& run) {
-  wrapped(kAnswer,
-          "%s K_d = %.2f: dV/dt, never above 0, falls to %.4f at its steepest; V at 1%% of V(0) "
-          "at %s; within %.0f° from %s.",
-          what, s.kd[0], steepestFall(run), timeText(timeToFall(run, 0.01)).c_str(), kSettledDeg,
-          timeText(run.settledFrom(kSettledDeg)).c_str());
-}
-
-void dampingAnswer(const ControlLab& lab, const ControlState& s) {
-  ControlState reference = s;
-  reference.kdPerAxis = false;
-  reference.kd.fill(ControlState{}.kd[0]);
-  dampingLine("Now", s, *lab.run(s, s.law));
-  dampingLine("Default", reference, *lab.run(reference, s.law));
-  wrapped(kAnswer,
-          "dV/dt = −ωᵀK_dω: a small K_d drains V slowly, in shallow steps, while the body "
-          "swings past the target and back; it settles far later. (A very large K_d is slow "
-          "too: the body creeps.)");
 }
 
 // The lesson's K_d slider (K_d = D·1); returns whether it moved.
@@ -125,33 +49,57 @@ bool dampingSlider(ControlState& s) {
 
 }  // namespace
 
-std::vector<LessonStep> ControlLab::lessonSteps() {
-  return {
-      {"Attitude control", "V never increases",
-       "The plain law u = −K_d ω − k ε_e makes dV/dt = −ωᵀK_dω ≤ 0: V never increases. Why does "
-       "that not prove the body takes the short way?",
-       [](AppState& s) { exampleAt(s).time = 16.0; }, nullptr,
-       [](const AppState&, const LabView& v) { lyapunovAnswer(ControlView::of(v)); }},
-      {"Attitude control", "350° about z",
-       "The body starts 350° about z from the desired attitude. How far does the plain law turn "
-       "it? And with sign(η_e)? Press Space to play; the orange ghost is the other law.",
-       [](AppState& s) { exampleAt(s).compare = true; }, nullptr,
-       [this](const AppState& s, const LabView&) { turnAnswer(*this, s.section<ControlState>()); },
-       kWholeTurn},
-      {"Attitude control", "A small K_d",
-       "K_d is small here (0.3; the default is 2). What happens to dV/dt, and to the time to "
-       "settle? The slider below changes K_d.",
-       [](AppState& s) {
-         ControlState& c = exampleAt(s);
-         c.law = ControlLaw::SignEta;
-         c.kd.fill(0.3);
-         c.duration = 60.0;
-       },
-       [](AppState& s) { return dampingSlider(s.section<ControlState>()); },
-       [this](const AppState& s, const LabView&) {
-         dampingAnswer(*this, s.section<ControlState>());
-       }},
+std::vector<Readout> ControlLab::readouts() const {
+  // A readout of the run of the state's settings under its own law.
+  const auto of = [this](const char* name, const char* unit, const char* meaning,
+                         Readouts drawnAs, std::function<ReadoutValue(const ControlRun&)> f) {
+    return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
+                     const ControlState& s = state.section<ControlState>();
+                     return f(*run(s, s.law));
+                   }};
   };
+  const auto orUndefined = [](const std::optional<double>& t) { return t ? *t : kUndefined; };
+  using R = const ControlRun&;
+  return {
+      {"law", "", "the control law, as the state file names it", 0,
+       [](const AppState& s) { return std::string(lawName(s.section<ControlState>().law)); }},
+      {"law_is_plain", "", "1 for the plain law u = −K_d ω − k ε_e, 0 for sign(η_e)", 0,
+       [](const AppState& s) { return s.section<ControlState>().law == ControlLaw::Plain ? 1.0 : 0.0; }},
+      {"k", "", "the gain k", 0, [](const AppState& s) { return s.section<ControlState>().k; }},
+      {"v_top", "", "4k: V's potential at η_e = −1, the top of the hill", 0,
+       [](const AppState& s) { return 4.0 * s.section<ControlState>().k; }},
+      {"kd", "", "K_d's first diagonal entry (K_d = K_d·1 unless per axis)", 0,
+       [](const AppState& s) { return s.section<ControlState>().kd[0]; }},
+      {"duration", "s", "the run's length", 0,
+       [](const AppState& s) { return s.section<ControlState>().duration; }},
+      of("v_start", "", "V at t = 0", 0, [](R r) { return r.V.front(); }),
+      of("v_end", "", "V at the end of the run", 0, [](R r) { return r.V.back(); }),
+      of("v_largest_rise", "", "V's largest rise in one step (never above rounding)", 0,
+         [](R r) { return r.result.maxLyapunovIncrease; }),
+      of("steepest_v_dot", "", "dV/dt at its steepest: the least −ωᵀK_dω of the run", 0,
+         [](R r) { return steepestFall(r); }),
+      of("v_one_percent_time", "s", "when V first falls to 1% of V(0) (undefined: not in the run)",
+         0, [orUndefined](R r) { return orUndefined(timeToFall(r, 0.01)); }),
+      of("settled_time", "s", "from when the body stays within 1° of the target (undefined: never)",
+         0, [orUndefined](R r) { return orUndefined(r.settledFrom(kSettledDeg)); }),
+      of("error_start", "°", "the attitude error at t = 0", 0,
+         [](R r) { return errorDegrees(r.sample(0)); }),
+      of("turned_end", "°", "how far the body turns over the whole run, ∫|ω| dt", kWholeTurn,
+         [](R r) { return r.turnedDeg.back(); }),
+      {"to_go", "°", "the turn still to go at the time shown", kWholeTurn,
+       [this](const AppState& state) {
+         const ControlState& s = state.section<ControlState>();
+         const std::shared_ptr<const ControlRun> r = run(s, s.law);
+         return r->toGoDeg[r->indexAt(s.time)];
+       }},
+      of("eta_start", "", "η_e at t = 0", 0, [](R r) { return r.eta.front(); }),
+      of("eta_end", "", "η_e at the end of the run", kWholeTurn, [](R r) { return r.eta.back(); }),
+  };
+}
+
+std::vector<LessonActivity> ControlLab::lessonActivities() {
+  return {{"kd-slider", "a slider for K_d (K_d = D·1)", nullptr,
+           [](AppState& s) { return dampingSlider(s.section<ControlState>()); }}};
 }
 
 }  // namespace gimbal::labs::control

@@ -58,7 +58,8 @@ class GimbalLab : public Lab {
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override { sweep_.setPlaying(false); }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
+  std::vector<LessonActivity> lessonActivities() override;
 
  private:
   SweepClock sweep_;

@@ -1,7 +1,7 @@
-// The gimbal lab's lesson steps: β = ±90° and the singular matrix (Euler angles), the
-// worked example and half a turn (Euler parameters), and the traps between tools
-// (docs/conventions.md). Each sets up the scene, asks its question and answers it from the
-// live model.
+// The gimbal lab's lesson vocabulary: its readouts (the lock and what it determines, R and
+// its singular entries, the Euler parameters and the robust extraction's branch, the traps
+// between tools of docs/conventions.md) and the lock lessons' "together"/"opposite" sliders.
+// The steps themselves are assets/lessons/02-euler-angles.toml to 04-conventions.toml.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -19,16 +19,6 @@ namespace {
 
 using namespace gimbal::ui;
 
-void gimbalAt(AppState& s, const char* sequence, double a, double b, double c) {
-  s.lab = GimbalLab::kName;
-  s.camera.reset();
-  s.section<GimbalState>().sequence = *EulerSequence::parse(sequence);
-  s.section<GimbalState>().alphaDeg = a;
-  s.section<GimbalState>().betaDeg = b;
-  s.section<GimbalState>().gammaDeg = c;
-  s.section<GimbalState>().passive = false;
-}
-
 // A slider that moves α by its value and γ by `gammaSign` times it ("together": +1,
 // "opposite": −1), from where the step began; returns whether it moved them.
 bool pairSlider(const char* label, GimbalState& s, double& last, double gammaSign) {
@@ -44,119 +34,11 @@ bool pairSlider(const char* label, GimbalState& s, double& last, double gammaSig
   return true;
 }
 
-// R's entries as the lessons print them: −0.0000 is 0.0000.
-std::string matrixText(const Eigen::Matrix3d& R) {
-  std::string text = "[";
-  char entry[16];
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      std::snprintf(entry, sizeof entry, "%s%.3f", c ? " " : r ? "; " : "", printable(R(r, c), 3));
-      text += entry;
-    }
-  }
-  return text + "]";
-}
-
-void lockAnswer(const GimbalState& s, const GimbalModel& m) {
-  const double together =
-      (matrixWithOffsets(s.sequence, anglesDeg(s), 30.0, 30.0) - m.R).cwiseAbs().maxCoeff();
-  const double opposite =
-      (matrixWithOffsets(s.sequence, anglesDeg(s), 30.0, -30.0) - m.R).cwiseAbs().maxCoeff();
-  wrapped(kAnswer,
-          "Moving α and γ by +30° together changes R by at most %.4f; moving them "
-          "opposite ways (+30°, −30°) changes it by at most %.4f.",
-          printable(together), printable(opposite));
-  if (!m.locked()) {
-    wrapped(kFail, "β is not at lock now (distance %.1f°): all three angles matter.",
-            m.lockDistanceDeg);
-    return;
-  }
-  const bool difference = m.solution.combination == LockCombination::AlphaMinusGamma;
-  wrapped(kAnswer, "Only %s is determined: %.1f°. %s", combinationSymbol(m.solution.combination),
-          printable(rad2deg(m.solution.combinationValue), 1),
-          difference ? "The same change to α and γ keeps α−γ, so \"together\" leaves the body "
-                       "still and \"opposite\" turns it."
-                     : "Opposite changes keep α+γ, so \"opposite\" leaves the body still and "
-                       "\"together\" turns it.");
-}
-
-void matrixAnswer(const GimbalModel& m) {
-  if (!m.locked()) {
-    wrapped(kFail,
-            "β is not at lock now (distance %.1f°): every entry of R depends on all three angles.",
-            m.lockDistanceDeg);
-    return;
-  }
-  std::string fixed, carriers;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      std::string& list = m.fixedByLock(r, c) ? fixed : carriers;
-      list += (list.empty() ? "r" : ", r") + std::to_string(r + 1) + std::to_string(c + 1);
-    }
-  }
-  wrapped(kAnswer,
-          "%s hold only 0 and ±1: they depend on β alone (magenta in the panel). %s are ±cos "
-          "and ±sin of one angle, %s (cyan). R now: %s.",
-          fixed.c_str(), carriers.c_str(), combinationSymbol(m.solution.combination),
-          matrixText(m.shown).c_str());
-  wrapped(kAnswer,
-          "det[a1 a2 a3] = %.4f: the three gimbal axes lie in one plane, so one "
-          "direction of rotation cannot be reached at all.",
-          printable(m.axes.det));
-}
-
-void branchAnswer(const Eigen::Matrix3d& R, const char* what) {
-  const RobustExtraction robust = fromActiveRobust(R);
-  const Eigen::Vector4d eps = robust.params.toVector();
-  const Eigen::Vector4d& c = robust.candidates;
-  const int b = static_cast<int>(robust.branch);
-  wrapped(kAnswer, "%s: ε = (%.4f, %.4f, %.4f, %.4f).", what, printable(eps[0]), printable(eps[1]),
-          printable(eps[2]), printable(eps[3]));
-  wrapped(kAnswer,
-          "Candidates 4εi² = %.4f, %.4f, %.4f, %.4f: the largest is 4ε%d², so the branch "
-          "divides by 4ε%d = %.4f, never by a small number (Σεi² = 1 makes the largest |εi| "
-          "at least ½).",
-          printable(c[0]), printable(c[1]), printable(c[2]), printable(c[3]), b + 1, b + 1,
-          4.0 * std::abs(eps[b]));
-}
-
 // The slide's rounded matrix of the worked example (docs/math.md §3).
 Eigen::Matrix3d slideMatrix() {
   Eigen::Matrix3d slide;
   slide << 1, 0, 0, 0, 0.5, -0.87, 0, 0.87, 0.5;
   return slide;
-}
-
-void workedExampleAnswer(const GimbalModel& m) {
-  const Eigen::Matrix3d slide = slideMatrix();
-  wrapped(kAnswer,
-          "The slide's entries are rounded, so its matrix is off orthonormal by %.4f (max "
-          "|RᵀR − 1|). Like `gimbal-lab convert`, take the nearest rotation (the polar "
-          "decomposition) first.",
-          orthonormalityError(slide));
-  branchAnswer(nearestRotation(slide), "The nearest rotation");
-  const Eigen::Vector4d exact = m.extraction.params.toVector();
-  wrapped(kAnswer, "The exact 60° turn of the scene: ε = (%.4f, %.4f, %.4f, %.4f).",
-          printable(exact[0]), printable(exact[1]), printable(exact[2]), printable(exact[3]));
-}
-
-void halfTurnAnswer(const GimbalModel& m) {
-  const Eigen::Matrix3d& R = m.R;
-  const double onePlusTrace = 1.0 + R.trace();
-  const Eigen::Vector4d naive = fromActiveTrace(R).toVector();
-  if (naive.allFinite()) {
-    wrapped(kFail,
-            "1 + r11 + r22 + r33 = %.4f, and the trace formula gives ε = (%.4f, %.4f, "
-            "%.4f, %.4f).",
-            printable(onePlusTrace), printable(naive[0]), printable(naive[1]), printable(naive[2]),
-            printable(naive[3]));
-  } else {
-    wrapped(kFail,
-            "1 + r11 + r22 + r33 = %.4f, so ε4 = ½√(1 + r11 + r22 + r33) = 0 and the trace "
-            "formula ε1 = (r32 − r23)/(4ε4) divides by 4ε4 = 0: division by zero, no number.",
-            printable(onePlusTrace));
-  }
-  branchAnswer(R, "Robust extraction");
 }
 
 // How far apart two rotations are: the angle of the turn from one to the other, degrees.
@@ -170,139 +52,193 @@ ToolExpression eigenEulerAnglesOf(const std::vector<ToolExpression>& tools) {
   return {};
 }
 
-// The five traps of docs/conventions.md, each with the live rotation's own numbers.
-void trapsAnswer(const GimbalModel& m) {
-  const EulerSequence& seq = m.sequence;
-  const Eigen::Vector3d d = rad2deg(1.0) * m.angles;
-
-  // The singularity: the sign of β picks the combination, and rounding picks the member.
-  if (m.locked()) {
-    wrapped(kAnswer,
-            "At the lock only %s = %.1f° is determined, and the sign of β chose which sum: "
-            "α−γ at one lock, α+γ at the other. cos 90° is %.3g in floating point, not 0, so "
-            "which member of the family a library returns, and at ±180° even its sign, turns "
-            "on the last bits of R: Gimbal Lab shows α = %.1f°, γ = %.1f°.",
-            combinationSymbol(m.solution.combination), rad2deg(m.solution.combinationValue),
-            std::cos(kPi / 2), rad2deg(m.solution.angles[0]), rad2deg(m.solution.angles[2]));
-  } else {
-    wrapped(kFail, "β is %.1f° from the lock now: put it back to see the singular case.",
-            distanceToLockDegrees(seq, m.angles[1]));
-  }
-
-  // Intrinsic against extrinsic: the case of the letters, and the twin.
-  const EulerSequence flipped{seq.axes, !seq.intrinsic};
-  const EulerSequence twin = seq.intrinsic
-                                 ? EulerSequence{{seq.axes[2], seq.axes[1], seq.axes[0]}, false}
-                                 : seq.toIntrinsic();
-  wrapped(kAnswer,
-          "scipy's '%s' [%.0f, %.0f, %.0f] is this R, and so is '%s' [%.0f, %.0f, %.0f]. "
-          "'%s' with the same angles, only the case changed, is another rotation, %.1f° away.",
-          seq.name().c_str(), d[0], d[1], d[2], twin.name().c_str(), d[2], d[1], d[0],
-          flipped.name().c_str(), degreesBetween(m.R, eulerToMatrix(flipped, m.angles)));
-
-  // Eigen's ranges: its first angle is never negative, so a triple with a negative first
-  // angle (and β kept off the lock) always comes back as another one.
-  const Eigen::Vector3d negativeFirst(-std::abs(m.angles[0]) - deg2rad(10),
-                                      m.angles[1] / 3 + deg2rad(20), m.angles[2]);
-  const ToolExpression eigenHere = eigenEulerAnglesOf(eulerEquivalents(seq, m.angles, m.R));
-  const ToolExpression eigenThere =
-      eigenEulerAnglesOf(eulerEquivalents(seq, negativeFirst, eulerToMatrix(seq, negativeFirst)));
-  if (eigenHere.returns && eigenThere.returns) {
-    const Eigen::Vector3d here = rad2deg(1.0) * *eigenHere.returns;
-    // Both triples in the order Eigen's axes are given: the intrinsic twin's.
-    const Eigen::Vector3d given =
-        rad2deg(1.0) * (seq.intrinsic ? negativeFirst : Eigen::Vector3d(negativeFirst.reverse()));
-    const Eigen::Vector3d there = rad2deg(1.0) * *eigenThere.returns;
-    wrapped(kAnswer,
-            "Eigen's %s returns (%.1f°, %.1f°, %.1f°) here%s. It keeps its first angle in "
-            "[0°, 180°]: (%.1f°, %.1f°, %.1f°) comes back as (%.1f°, %.1f°, %.1f°), another "
-            "triple for the same R.",
-            eigenHere.code.c_str(), here[0], here[1], here[2],
-            seq.intrinsic ? "" : " (angles in the intrinsic twin's order)", given[0], given[1],
-            given[2], there[0], there[1], there[2]);
-  }
-
-  // Hamilton against JPL, scalar first against scalar last.
-  const QuaternionConventions q = quaternionConventions(m.product, 4);
-  const Eigen::Vector4d& h = q.hamiltonScalarLast;
-  // JPL's matrix of the Hamilton numbers is the Hamilton matrix of their conjugate.
-  const EulerParams readAsJpl = EulerParams::fromVector(q.jpl);
-  const EulerParams firstReadAsLast = EulerParams::fromVector(q.hamiltonScalarFirst);
-  wrapped(kAnswer,
-          "Hamilton (x, y, z, w) = (%.4f, %.4f, %.4f, %.4f). JPL's product runs the other way, "
-          "so it writes the same R with the conjugate (%.4f, %.4f, %.4f, %.4f); the Hamilton "
-          "numbers read as JPL give Rᵀ, %.1f° away.",
-          h[0], h[1], h[2], h[3], q.jpl[0], q.jpl[1], q.jpl[2], q.jpl[3],
-          degreesBetween(m.R, readAsJpl.toActive()));
-  wrapped(kAnswer,
-          "Scalar first, (w, x, y, z) = (%.4f, %.4f, %.4f, %.4f), as Eigen's constructor and "
-          "Blender take it. Read as scalar last it is still a unit quaternion, so nothing "
-          "complains: it is a rotation %.1f° away.",
-          q.hamiltonScalarFirst[0], q.hamiltonScalarFirst[1], q.hamiltonScalarFirst[2],
-          q.hamiltonScalarFirst[3], degreesBetween(m.R, firstReadAsLast.toActive()));
+// The triple of `seq` (radians) that Eigen's eulerAngles returns for it, in the order Eigen's
+// axes are given (the intrinsic twin's), degrees; empty when no Eigen expression exists.
+Eigen::MatrixXd eigenReturns(const EulerSequence& seq, const Eigen::Vector3d& angles) {
+  const ToolExpression eigen =
+      eigenEulerAnglesOf(eulerEquivalents(seq, angles, eulerToMatrix(seq, angles)));
+  if (!eigen.returns) return {};
+  return Eigen::Vector3d(rad2deg(1.0) * *eigen.returns);
 }
+
+// A triple with a negative first angle, β kept off the lock: Eigen, which keeps its first
+// angle in [0°, 180°], always returns another one for it.
+Eigen::Vector3d negativeFirst(const GimbalModel& m) {
+  return {-std::abs(m.angles[0]) - deg2rad(10), m.angles[1] / 3 + deg2rad(20), m.angles[2]};
+}
+
+EulerSequence twinOf(const EulerSequence& seq) {
+  return seq.intrinsic ? EulerSequence{{seq.axes[2], seq.axes[1], seq.axes[0]}, false}
+                       : seq.toIntrinsic();
+}
+
+// Each entry of R named "r11, r13, ..." where the lock fixes it (fixed) or not.
+std::string entriesWhere(const GimbalModel& m, bool fixed) {
+  if (!m.locked()) return "";
+  std::string list;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      if (m.fixedByLock(r, c) != fixed) continue;
+      list += (list.empty() ? "r" : ", r") + std::to_string(r + 1) + std::to_string(c + 1);
+    }
+  }
+  return list;
+}
+
+// How much R changes when α and γ move by 30° each, the same way or opposite ways.
+double changeOfR(const GimbalState& s, double gammaSign) {
+  const GimbalModel m = modelOf(s);
+  return (matrixWithOffsets(s.sequence, anglesDeg(s), 30.0, gammaSign * 30.0) - m.R)
+      .cwiseAbs()
+      .maxCoeff();
+}
+
+Eigen::MatrixXd vector4(const Eigen::Vector4d& v) { return Eigen::MatrixXd(v); }
 
 }  // namespace
 
-std::vector<LessonStep> GimbalLab::lessonSteps() {
-  const auto pairSliders = [this](AppState& s) {
-    bool moved = pairSlider("α and γ together", s.section<GimbalState>(), togetherDeg_, 1.0);
-    moved |= pairSlider("α up, γ down (opposite)", s.section<GimbalState>(), oppositeDeg_, -1.0);
-    return moved;
+std::vector<Readout> GimbalLab::readouts() const {
+  using M = const GimbalModel&;
+  // A readout of the model of the state's gimbal section.
+  const auto of = [](const char* name, const char* unit, const char* meaning, Readouts drawnAs,
+                     std::function<ReadoutValue(M)> f) {
+    return Readout{name, unit, meaning, drawnAs, [f](const AppState& s) {
+                     return f(modelOf(s.section<GimbalState>()));
+                   }};
   };
-  const auto lockAt = [this](double beta) {
-    return [this, beta](AppState& s) {
-      gimbalAt(s, "ZYX", 40.0, beta, 15.0);
-      togetherDeg_ = 0.0;
-      oppositeDeg_ = 0.0;
-    };
-  };
-  const auto lock = [](const AppState& s, const LabView& v) {
-    lockAnswer(s.section<GimbalState>(), GimbalView::of(v));
-  };
+  const auto lockOnly = [](M m, double value) { return m.locked() ? value : kUndefined; };
+  const auto slide = [] { return fromActiveRobust(nearestRotation(slideMatrix())); };
+  const auto conventions = [](M m) { return quaternionConventions(m.product, 4); };
   return {
-      {"Euler angles", "β = 90°",
-       "The middle gimbal stands at β = 90°. Move α and γ together, then opposite ways, with the "
-       "sliders below. Which of the two turns the aircraft? What is still determined?",
-       lockAt(90.0), pairSliders, lock, kDetermined},
-      {"Euler angles", "The singular matrix",
-       "Look at R in the panel. Which entries depend on β alone, and which on α and γ?",
-       lockAt(90.0), nullptr,
-       [](const AppState&, const LabView& v) { matrixAnswer(GimbalView::of(v)); },
-       kLockLegend | kDetermined},
-      {"Euler angles", "β = −90°",
-       "Now β = −90°. Move α and γ together, then opposite ways. Which one leaves the body still "
-       "now, and what is determined?",
-       lockAt(-90.0), pairSliders, lock, kDetermined},
-      {"Euler parameters", "The worked example",
-       "The slide's matrix R = [1 0 0; 0 0.5 −0.87; 0 0.87 0.5] is a 60° turn about x. What "
-       "are ε1..ε4, and which branch of the robust extraction computes them?",
-       [](AppState& s) { gimbalAt(s, "ZXZ", 0.0, 60.0, 0.0); }, nullptr,
-       [](const AppState&, const LabView& v) { workedExampleAnswer(GimbalView::of(v)); },
-       kEulerParams},
-      // Half a turn about body x, as Z-Y-X (0°, 0°, 180°): there β = 0, far from the
-      // Tait–Bryan lock, so no lock banner stands over a quaternion lesson.
-      {"Euler parameters", "Half a turn",
-       "The aircraft has turned half a turn about its x axis: axis (1, 0, 0), angle 180°, so "
-       "ε4 = cos 90° = 0. What does the trace formula ε1 = (r32 − r23)/(4ε4) give now, and "
-       "which branch does the robust form take?",
-       [](AppState& s) { gimbalAt(s, "ZYX", 0.0, 0.0, 180.0); },
-       [](AppState& s) {
-         const EulerParams::AxisAngle turn =
-             modelOf(s.section<GimbalState>()).product.toAxisAngle();
-         ImGui::Text("as an axis and angle: axis (%.3f, %.3f, %.3f), %.1f°",
-                     printable(turn.axis.x(), 3), printable(turn.axis.y(), 3),
-                     printable(turn.axis.z(), 3), rad2deg(turn.angle));
-         return false;
+      of("sequence", "", "the Euler sequence, as scipy writes it", 0,
+         [](M m) { return m.sequence.name(); }),
+      of("angles", "°", "(α, β, γ) in the order written", 0,
+         [](M m) { return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.angles)); }),
+      of("angles_reversed", "°", "(γ, β, α): the angles of the twin sequence", 0,
+         [](M m) {
+           return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.angles.reverse()));
+         }),
+      of("intrinsic", "", "1 for an intrinsic sequence (capitals), 0 for extrinsic", 0,
+         [](M m) { return m.sequence.intrinsic ? 1.0 : 0.0; }),
+      of("rotation_matrix", "", "R, the active rotation matrix, as the panel shows it", 0,
+         [](M m) { return Eigen::MatrixXd(m.shown); }),
+      of("locked", "", "1 at the lock (β = ±90°, or 0°/180° for proper Euler), else 0", 0,
+         [](M m) { return m.locked() ? 1.0 : 0.0; }),
+      of("lock_distance", "°", "how far β is from the lock", 0,
+         [](M m) { return m.lockDistanceDeg; }),
+      of("determined", "", "at the lock, the one combination still determined: α−γ or α+γ",
+         kDetermined,
+         [](M m) { return m.locked() ? combinationSymbol(m.solution.combination) : ""; }),
+      of("determined_value", "°", "that combination's value (undefined off the lock)",
+         kDetermined,
+         [lockOnly](M m) { return lockOnly(m, rad2deg(m.solution.combinationValue)); }),
+      of("determines_difference", "", "at the lock, 1 when α−γ is determined, 0 for α+γ",
+         kDetermined,
+         [lockOnly](M m) {
+           return lockOnly(m, m.solution.combination == LockCombination::AlphaMinusGamma);
+         }),
+      of("solved_angles", "°", "the angles the extraction returns at the lock (one choice)", 0,
+         [](M m) { return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.solution.angles)); }),
+      {"together_change", "", "max |ΔR| when α and γ both move by +30°", 0,
+       [](const AppState& s) { return changeOfR(s.section<GimbalState>(), 1.0); }},
+      {"opposite_change", "", "max |ΔR| when α moves by +30° and γ by −30°", 0,
+       [](const AppState& s) { return changeOfR(s.section<GimbalState>(), -1.0); }},
+      of("fixed_entries", "", "at the lock, the entries of R that depend on β alone",
+         kLockLegend, [](M m) { return entriesWhere(m, true); }),
+      of("carrier_entries", "", "at the lock, the entries that carry the determined combination",
+         kLockLegend, [](M m) { return entriesWhere(m, false); }),
+      of("axes_det", "", "det[a1 a2 a3] of the gimbal axes: −cos β for Z-Y-X, 0 at the lock", 0,
+         [](M m) { return m.axes.det; }),
+      of("eps", "", "(ε1, ε2, ε3, ε4) by the robust extraction", kEulerParams,
+         [](M m) { return vector4(m.extraction.params.toVector()); }),
+      of("eps_candidates", "", "the robust extraction's candidates 4εi² from R's diagonal",
+         kEulerParams, [](M m) { return vector4(m.extraction.candidates); }),
+      of("eps_branch", "", "the branch it takes: i of the largest candidate", kEulerParams,
+         [](M m) { return 1.0 + static_cast<int>(m.extraction.branch); }),
+      of("eps_divisor", "", "what that branch divides by, 4|εi|", kEulerParams,
+         [](M m) {
+           return 4.0 * std::abs(m.extraction.params.toVector()[static_cast<int>(m.extraction.branch)]);
+         }),
+      of("trace_one_plus", "", "1 + r11 + r22 + r33, which the trace formula's ε4 needs",
+         kEulerParams, [](M m) { return 1.0 + m.R.trace(); }),
+      of("trace_eps4", "", "ε4 = ½√(1 + trace R): the trace formula's divisor / 4", kEulerParams,
+         [](M m) { return 0.5 * std::sqrt(std::max(0.0, 1.0 + m.R.trace())); }),
+      of("trace_eps", "", "ε by the trace formula, which divides by 4ε4", kEulerParams,
+         [](M m) { return vector4(fromActiveTrace(m.R).toVector()); }),
+      {"slide_error", "", "how far the slide's rounded matrix is from orthonormal, max |RᵀR − 1|",
+       0, [](const AppState&) { return orthonormalityError(slideMatrix()); }},
+      {"slide_eps", "", "ε of the slide's matrix, made the nearest rotation first", 0,
+       [slide](const AppState&) { return vector4(slide().params.toVector()); }},
+      {"slide_candidates", "", "the candidates 4εi² for the slide's nearest rotation", 0,
+       [slide](const AppState&) { return vector4(slide().candidates); }},
+      {"slide_branch", "", "the branch the robust extraction takes for it", 0,
+       [slide](const AppState&) { return 1.0 + static_cast<int>(slide().branch); }},
+      {"slide_divisor", "", "what that branch divides by, 4|εi|", 0,
+       [slide](const AppState&) {
+         const RobustExtraction r = slide();
+         return 4.0 * std::abs(r.params.toVector()[static_cast<int>(r.branch)]);
+       }},
+      of("turn_axis", "", "the rotation's axis (Euler's theorem)", 0,
+         [](M m) { return Eigen::MatrixXd(m.product.toAxisAngle().axis); }),
+      of("turn_angle", "°", "the rotation's angle about that axis", 0,
+         [](M m) { return rad2deg(m.product.toAxisAngle().angle); }),
+      {"cos_90", "", "cos 90° in floating point", 0,
+       [](const AppState&) { return std::cos(kPi / 2); }},
+      of("twin", "", "the other sequence that gives this R with the angles reversed", 0,
+         [](M m) { return twinOf(m.sequence).name(); }),
+      of("case_flipped", "", "the sequence with only the case of its letters changed", 0,
+         [](M m) { return EulerSequence{m.sequence.axes, !m.sequence.intrinsic}.name(); }),
+      of("case_flipped_distance", "°",
+         "how far the case-flipped sequence's rotation, same angles, is from R", kConventions,
+         [](M m) {
+           const EulerSequence flipped{m.sequence.axes, !m.sequence.intrinsic};
+           return degreesBetween(m.R, eulerToMatrix(flipped, m.angles));
+         }),
+      of("eigen_code", "", "Eigen's call for this sequence (empty where it has none)",
+         kConventions,
+         [](M m) { return eigenEulerAnglesOf(eulerEquivalents(m.sequence, m.angles, m.R)).code; }),
+      of("eigen_angles", "°", "what Eigen's eulerAngles returns for R, in its axes' order",
+         kConventions, [](M m) { return eigenReturns(m.sequence, m.angles); }),
+      of("negative_first", "°", "a triple with a negative first angle, in Eigen's axes' order", 0,
+         [](M m) {
+           const Eigen::Vector3d n = rad2deg(1.0) * negativeFirst(m);
+           return Eigen::MatrixXd(m.sequence.intrinsic ? n : Eigen::Vector3d(n.reverse()));
+         }),
+      of("negative_first_returns", "°", "what Eigen returns for that triple's R", kConventions,
+         [](M m) { return eigenReturns(m.sequence, negativeFirst(m)); }),
+      of("hamilton_xyzw", "", "the Hamilton quaternion, scalar last", kConventions,
+         [conventions](M m) { return vector4(conventions(m).hamiltonScalarLast); }),
+      of("hamilton_wxyz", "", "the Hamilton quaternion, scalar first", kConventions,
+         [conventions](M m) { return vector4(conventions(m).hamiltonScalarFirst); }),
+      of("jpl_xyzw", "", "the JPL quaternion of the same R (the conjugate)", kConventions,
+         [conventions](M m) { return vector4(conventions(m).jpl); }),
+      of("hamilton_read_as_jpl", "°", "how far the Hamilton numbers read as JPL are from R",
+         kConventions,
+         [conventions](M m) {
+           return degreesBetween(m.R, EulerParams::fromVector(conventions(m).jpl).toActive());
+         }),
+      of("scalar_first_read_last", "°",
+         "how far the scalar-first numbers read as scalar last are from R", kConventions,
+         [conventions](M m) {
+           return degreesBetween(
+               m.R, EulerParams::fromVector(conventions(m).hamiltonScalarFirst).toActive());
+         }),
+  };
+}
+
+std::vector<LessonActivity> GimbalLab::lessonActivities() {
+  return {
+      {"pair-sliders", "sliders that move α and γ together, and opposite ways",
+       [this](AppState&) {
+         togetherDeg_ = 0.0;
+         oppositeDeg_ = 0.0;
        },
-       [](const AppState&, const LabView& v) { halfTurnAnswer(GimbalView::of(v)); }, kEulerParams},
-      {"Conventions", "The traps between tools",
-       "The same R can be typed into scipy, Eigen, MATLAB or three.js. What changes with the "
-       "case of 'ZYX', with Eigen's eulerAngles, and with the order and sign of a "
-       "quaternion's four numbers? (Revealed, the panel's \"in other tools\" writes them.)",
-       lockAt(90.0), nullptr,
-       [](const AppState&, const LabView& v) { trapsAnswer(GimbalView::of(v)); },
-       kConventions | kDetermined | kEulerParams},
+       [this](AppState& s) {
+         bool moved = pairSlider("α and γ together", s.section<GimbalState>(), togetherDeg_, 1.0);
+         moved |=
+             pairSlider("α up, γ down (opposite)", s.section<GimbalState>(), oppositeDeg_, -1.0);
+         return moved;
+       }},
   };
 }
 

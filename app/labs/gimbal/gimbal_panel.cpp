@@ -116,8 +116,13 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
   }
   if (legend) {
     ImGui::TextColored(kPinned, "magenta: fixed by the lock");
-    ImGui::TextColored(kCarrier, "cyan: depend on %s only",
-                       combinationSymbol(model.solution.combination));
+    // Which combination the cyan entries carry is what "what is determined" asks.
+    if (hidden & kDetermined) {
+      ImGui::TextColored(kCarrier, "cyan: depend on one combination of α and γ");
+    } else {
+      ImGui::TextColored(kCarrier, "cyan: depend on %s only",
+                         combinationSymbol(model.solution.combination));
+    }
   } else if (locked) {
     hiddenUntilRevealed("which entries the lock fixes");
   }

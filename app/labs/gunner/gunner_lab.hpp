@@ -43,7 +43,8 @@ class GunnerLab : public Lab {
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override;
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
+  std::vector<LessonActivity> lessonActivities() override;
 
   // Sets a pass up (it starts on Space), or takes it away while one is set up and not over.
   void toggleExercise(AppState& state);

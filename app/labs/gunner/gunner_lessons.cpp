@@ -1,5 +1,6 @@
-// The gunner lab's lesson steps: 25° against 80°, the zenith, and try-to-aim. Each sets up
-// the scene, asks the lecture's question and answers it from the live model.
+// The gunner lab's lesson vocabulary: its readouts (the mount's DOF, singular values and
+// rate factor; the try-to-aim pass) and the activities its lesson steps start (the sliding
+// target, the pass). The steps themselves are assets/lessons/01-gunner.toml.
 #include <algorithm>
 #include <cmath>
 
@@ -14,46 +15,6 @@ namespace gimbal::labs::gunner {
 namespace {
 
 using namespace gimbal::ui;
-
-void gunnerAt(AppState& s, double elevation) {
-  s.lab = GunnerLab::kName;
-  s.camera.reset();
-  s.section<GunnerState>().azimuthDeg = 135.0;
-  s.section<GunnerState>().elevationDeg = elevation;
-}
-
-void rateAnswer(const GunnerState& s, double sideways) {
-  const double e = s.elevationDeg;
-  const double factor = GunnerMount{0.0, deg2rad(e)}.azimuthRateFactor();
-  const double at25 = GunnerMount{0.0, deg2rad(25.0)}.azimuthRateFactor();
-  const double at80 = GunnerMount{0.0, deg2rad(80.0)}.azimuthRateFactor();
-  if (std::isfinite(factor)) {
-    wrapped(kAnswer,
-            "Now, at e = %.1f°: following %.0f°/s of sideways motion takes %.1f°/s of ring "
-            "(×%.2f = 1/cos e).",
-            e, sideways, sideways * factor, factor);
-  } else {
-    wrapped(kAnswer, "Now, at e = %.1f°: no ring rate follows sideways motion.", e);
-  }
-  wrapped(kAnswer,
-          "At 25°: %.1f°/s (×%.2f). At 80°: %.1f°/s (×%.2f). 25° is easier: near the "
-          "zenith the ring must race for small sideways aim changes.",
-          sideways * at25, at25, sideways * at80, at80);
-}
-
-void zenithAnswer(const GunnerState& s) {
-  const GunnerMount m{deg2rad(s.azimuthDeg), deg2rad(s.elevationDeg)};
-  const Eigen::Vector2d sigma = m.singularValues();
-  wrapped(kAnswer,
-          "Effective DOF = %d at e = %.1f°: the singular values of J are %.3f "
-          "and %.3f (1 and cos e).",
-          m.effectiveDof(), s.elevationDeg, sigma[0], printable(sigma[1], 3));
-  if (m.effectiveDof() < 2) {
-    wrapped(kAnswer,
-            "Turning the ring only spins the gun about its own line of sight; "
-            "the direction across the azimuth plane is lost.");
-  }
-}
 
 bool aimControls(GunnerLab& lab, AppState& state) {
   AimExercise& x = lab.exercise;
@@ -113,82 +74,68 @@ bool aimControls(GunnerLab& lab, AppState& state) {
   return changed;
 }
 
-void aimAnswer(const AimExercise& x) {
-  const double limit = x.settings.ringRateLimitDegPerS;
-  const double over = x.overLimitElevationDeg();
-  const bool overhead = x.lateralOffset() == 0.0;
-  wrapped(kAnswer,
-          "Along the path (altitude 1, x = −L + v·t, sideways offset y) the azimuth is "
-          "atan2(y, x) and tan e = 1/√(x² + y²), so the ring must turn at v·y/(x² + y²) = "
-          "v·y·tan²e: here v = %.3f and y = %.3f, in altitudes (per second).",
-          x.speed(), x.lateralOffset());
-  if (overhead) {
-    wrapped(kAnswer,
-            "Straight overhead y = 0: the ring need not turn at all until the zenith, where the "
-            "azimuth jumps by 180° in no time. No rate limit follows that.");
-  } else if (std::isnan(over)) {
-    wrapped(kAnswer,
-            "This pass never needs more than %.0f°/s of ring (its peak, v/y, is %.0f°/s): "
-            "it can be tracked.",
-            limit, rad2deg(x.speed() / x.lateralOffset()));
-    return;
-  } else {
-    wrapped(kAnswer,
-            "The rate first exceeds the ring's %.0f°/s at e = %.1f° (where tan²e = limit / "
-            "(v·y)) and peaks at v/y = %.0f°/s at the top of the pass, %.1f°.",
-            limit, over, rad2deg(x.speed() / x.lateralOffset()), x.settings.passElevationDeg);
-  }
-  const double lost = x.perfectGunnerLossElevationDeg();
-  if (std::isnan(lost)) {
-    wrapped(kAnswer, "A perfect gunner limited to %.0f°/s never falls more than %.0f° behind.",
-            limit, x.settings.lostErrorDeg);
-  } else {
-    wrapped(kAnswer,
-            "A perfect gunner, turning the ring at %.0f°/s from there on, loses the target "
-            "(off by more than %.0f°) only at e = %.1f°: past %.1f° the gun falls behind "
-            "gradually, and near the zenith an azimuth lag Δa is only about Δa·cos e on the sky, "
-            "so the ring is far behind before the aim is %.0f° off.",
-            limit, x.settings.lostErrorDeg, lost, over, x.settings.lostErrorDeg);
-  }
-  if (x.everLost()) {
-    wrapped(kAnswer, "Your pass: lost for %.1f s in total, first at e = %.1f°.", x.lostSeconds(),
-            x.firstLostElevationDeg());
-  }
-}
-
 }  // namespace
 
-std::vector<LessonStep> GunnerLab::lessonSteps() {
+std::vector<Readout> GunnerLab::readouts() const {
+  const auto mount = [](const AppState& s) { return mountOf(s.section<GunnerState>()); };
+  const auto pass = [this](double value) { return exercise.set() ? value : kUndefined; };
   return {
-      {"Gunner's mount", "25° or 80°?",
-       "The enemy sits on your line of sight and slides sideways across it at 10°/s. How fast "
-       "must the ring turn to follow it at 25° elevation? Press 2 (80°) and compare. Where is "
-       "targeting easier?",
-       [this](AppState& s) {
-         gunnerAt(s, 25.0);
-         startSlide(s);
-       },
-       nullptr,
-       [this](const AppState& s, const LabView&) {
-         rateAnswer(s.section<GunnerState>(), slide_.speedDegPerS);
-       },
-       kRateFactor},
-      {"Gunner's mount", "Straight up",
-       "The gun points at the zenith. How many directions can the aim still move in: how many "
-       "effective DOF are there?",
-       [](AppState& s) { gunnerAt(s, 90.0); }, nullptr,
-       [](const AppState& s, const LabView&) { zenithAnswer(s.section<GunnerState>()); },
-       kDofReadout},
-      {"Gunner's mount", "Try to aim",
-       "A plane will cross the sky, nearly overhead. Start the pass (Space), then keep the gun "
-       "on it with the arrow keys (tap for fine aim, hold for the full rate), or drag on the "
-       "sky. Where do you lose it, and why?",
-       [this](AppState& s) {
-         gunnerAt(s, 15.0);
-         exercise.setUp(s.section<GunnerState>());
-       },
-       [this](AppState& s) { return aimControls(*this, s); },
-       [this](const AppState&, const LabView&) { aimAnswer(exercise); }},
+      {"azimuth", "°", "the gun's azimuth a", 0,
+       [](const AppState& s) { return s.section<GunnerState>().azimuthDeg; }},
+      {"elevation", "°", "the gun's elevation e", 0,
+       [](const AppState& s) { return s.section<GunnerState>().elevationDeg; }},
+      {"effective_dof", "", "the directions the aim can still move in: the rank of J", kDofReadout,
+       [mount](const AppState& s) { return double(mount(s).effectiveDof()); }},
+      {"sigma1", "", "J's larger singular value (1)", kRateFactor,
+       [mount](const AppState& s) { return mount(s).singularValues()[0]; }},
+      {"sigma2", "", "J's smaller singular value, cos e", kRateFactor,
+       [mount](const AppState& s) { return mount(s).singularValues()[1]; }},
+      {"ring_rate_factor", "", "the ring rate per sideways aim rate, 1/cos e (∞ at the zenith)",
+       kRateFactor, [mount](const AppState& s) { return mount(s).azimuthRateFactor(); }},
+      {"targeting_ease", "%", "the targeting ease, 100 cos e", kRateFactor,
+       [mount](const AppState& s) { return 100.0 * mount(s).singularValues()[1]; }},
+      {"slide_speed", "°/s", "how fast the first lesson's target slides across the sight", 0,
+       [this](const AppState&) { return slide_.speedDegPerS; }},
+      {"slide_ring_rate", "°/s", "the ring rate that follows the slide: its speed / cos e",
+       kRateFactor,
+       [this, mount](const AppState& s) {
+         return slide_.speedDegPerS * mount(s).azimuthRateFactor();
+       }},
+      {"pass_speed", "altitudes/s", "the pass's speed v (undefined until a pass is set up)", 0,
+       [pass, this](const AppState&) { return pass(exercise.speed()); }},
+      {"pass_offset", "altitudes", "the pass's sideways offset y", 0,
+       [pass, this](const AppState&) { return pass(exercise.lateralOffset()); }},
+      {"pass_top", "°", "the highest elevation of the pass", 0,
+       [this](const AppState&) { return exercise.settings.passElevationDeg; }},
+      {"ring_rate_limit", "°/s", "the most the ring can turn", 0,
+       [this](const AppState&) { return exercise.settings.ringRateLimitDegPerS; }},
+      {"lost_error", "°", "off by more than this, the target is lost", 0,
+       [this](const AppState&) { return exercise.settings.lostErrorDeg; }},
+      {"peak_ring_rate", "°/s", "the ring rate the pass needs at its top, v/y (∞ straight overhead)",
+       0,
+       [pass, this](const AppState&) {
+         return pass(rad2deg(exercise.speed() / exercise.lateralOffset()));
+       }},
+      {"over_limit_elevation", "°",
+       "where the pass first needs more ring rate than the limit (undefined: never)", 0,
+       [pass, this](const AppState&) { return pass(exercise.overLimitElevationDeg()); }},
+      {"perfect_loss_elevation", "°",
+       "where a perfect gunner at the limit loses the target (undefined: never)", 0,
+       [pass, this](const AppState&) { return pass(exercise.perfectGunnerLossElevationDeg()); }},
+      {"lost_seconds", "s", "how long your pass has been lost, in total", 0,
+       [this](const AppState&) { return exercise.lostSeconds(); }},
+      {"first_lost_elevation", "°", "where your pass was first lost (undefined: not yet)", 0,
+       [this](const AppState&) { return exercise.firstLostElevationDeg(); }},
+  };
+}
+
+std::vector<LessonActivity> GunnerLab::lessonActivities() {
+  return {
+      {"slide", "the enemy on the line of sight slides sideways across it",
+       [this](AppState& s) { startSlide(s); }, nullptr},
+      {"aim-pass", "a pass across the sky to follow, with its settings and score",
+       [this](AppState& s) { exercise.setUp(s.section<GunnerState>()); },
+       [this](AppState& s) { return aimControls(*this, s); }},
   };
 }
 

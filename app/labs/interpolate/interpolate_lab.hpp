@@ -54,7 +54,7 @@ class InterpolateLab : public TimedLab<InterpolateState> {
     return "the paths from A to B at wall-clock speed";
   }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
 
   // The run of `state`, kept while only the time shown or what is shown changes.
   std::shared_ptr<const InterpolationRun> runOf(const InterpolateState& state) const {

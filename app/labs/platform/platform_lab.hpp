@@ -52,7 +52,8 @@ class PlatformLab : public TimedLab<PlatformState> {
   const char* playNoun() const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
+  std::vector<LessonActivity> lessonActivities() override;
 
   // The run of `state`, kept while only the time shown or the view changes.
   std::shared_ptr<const PlatformRun> runOf(const PlatformState& state) const {

@@ -55,7 +55,7 @@ class RatesLab : public TimedLab<RatesState> {
     return "the motion: the time runs at the chosen speed to the end of the run";
   }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
 
   // The run of `state`, from the cache when the settings are unchanged.
   std::shared_ptr<const RatesRun> runOf(const RatesState& state) const { return run_.of(state); }

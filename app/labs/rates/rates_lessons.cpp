@@ -1,5 +1,6 @@
-// The rates lab's lesson steps: why the Euler rates explode near lock while the body turns
-// steadily, and which integration went wrong and when. Each answers from the live run.
+// The rates lab's lesson vocabulary: its readouts (the body's steady rate against the Euler
+// rates near lock, the lock factor, the integrations' errors). The steps themselves are
+// assets/lessons/05-rates.toml.
 #include <algorithm>
 #include <cmath>
 
@@ -7,19 +8,13 @@
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
-#include "labs/state_file.hpp"
+#include "core/gimbal_model.hpp"
 
 namespace gimbal::labs::rates {
 
 namespace {
 
 using namespace gimbal::ui;
-
-// The preset's rates section at time t, shown with the lab's own camera.
-void nearLockAt(AppState& s, double t) {
-  setUpFromPreset(s, "rates-near-lock");
-  s.section<RatesState>().time = t;
-}
 
 // The run's closest approach to lock: its distance and time.
 struct Approach {
@@ -35,72 +30,97 @@ Approach closestApproach(const RatesRun& run) {
   return a;
 }
 
-void whyAnswer(const AppState& state, const RatesView& view) {
-  const RateSample& x = view.sample();
-  const double omega = state.section<RatesState>().omegaDegPerS.norm();
-  const double qDot =
-      quaternionRate(x.reference, comparisonOf(state.section<RatesState>()).omega).norm();
-  wrapped(kAnswer,
-          "The body turns at a steady |ω| = %.2f °/s, and |q̇| = |ω|/2 = %.4f /s at every "
-          "instant: the quaternion's rates are bounded everywhere.",
-          omega, qDot);
-  if (x.referenceRates) {
-    const Eigen::Vector3d r = rad2deg(1.0) * x.referenceRates->cwiseAbs();
-    wrapped(kAnswer, "Now β = %.3f°: |α̇| = %.1f °/s, |γ̇| = %.1f °/s for the same body motion.",
-            rad2deg(x.beta()), r[0], r[2]);
-  }
-  const RatesRun::Series& s = view.run().series();
-  const auto peak = std::max_element(
-      s.alphaRate.begin(), s.alphaRate.end(),
-      [](double a, double b) { return std::isnan(a) || (!std::isnan(b) && a < b); });
-  wrapped(kAnswer,
-          "The Euler rates solve α̇ a1 + β̇ a2 + γ̇ a3 = ω. As β → 90° the axes a1 and a3 "
-          "line up (for Z-Y-X det[a1 a2 a3] = −cos β → 0), so the parts along them grow as "
-          "1/cos β: "
-          "this run's largest |α̇| is %.0f °/s, at t = %.2f s.",
-          *peak, s.t[static_cast<std::size_t>(peak - s.alphaRate.begin())]);
-  wrapped(kAnswer,
-          "With r = 1 rad/s and γ = 45°, α̇ is 0.71, 40.5, 405 and 4051 rad/s at β = 0°, 89°, "
-          "89.9° and 89.99° (the table in the panel, from the core).");
-}
-
-void whichAnswer(const AppState& state, const RatesView& view) {
-  const RateSample& x = view.sample();
-  const RatesRun::Series& s = view.run().series();
-  const Approach a = closestApproach(view.run());
-  wrapped(kAnswer, "The reference passed %.3f° from lock at t = %.2f s.", a.distanceDeg, a.t);
-  const auto wrong =
-      std::find_if(s.errEulerDeg.begin(), s.errEulerDeg.end(), [](double e) { return e > 0.1; });
-  if (wrong != s.errEulerDeg.end()) {
-    wrapped(kAnswer,
-            "The Euler-angle RK4 first went more than 0.1° wrong by t = %.2f s, and is off "
-            "by %.2f° now: near lock its slopes change faster than a step of h = %.0f ms can "
-            "follow.",
-            s.t[static_cast<std::size_t>(wrong - s.errEulerDeg.begin())], x.errEulerDeg,
-            1000.0 * state.section<RatesState>().stepSeconds);
-  } else {
-    wrapped(kAnswer, "The Euler-angle RK4 stayed within 0.1° of the reference in this run.");
-  }
-  wrapped(kAnswer,
-          "The quaternion RK4 is off by only %.1e°: q̇ = ½ q ⊗ (ω, 0) is smooth and bounded, "
-          "so the same step meets no singularity.",
-          x.errRk4Deg);
-}
-
 }  // namespace
 
-std::vector<LessonStep> RatesLab::lessonSteps() {
+std::vector<Readout> RatesLab::readouts() const {
+  // A readout of the state's run and its sample at the state's time.
+  const auto of = [this](const char* name, const char* unit, const char* meaning,
+                         Readouts drawnAs,
+                         std::function<ReadoutValue(const RatesState&, const RatesRun&,
+                                                    const RateSample&)>
+                             f) {
+    return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
+                     const RatesState& s = state.section<RatesState>();
+                     const std::shared_ptr<const RatesRun> run = runOf(s);
+                     return f(s, *run, run->sampleAt(s.time));
+                   }};
+  };
+  using S = const RatesState&;
+  using R = const RatesRun&;
+  using X = const RateSample&;
+  const auto eulerRate = [](X x, int i) {
+    return x.referenceRates ? rad2deg(std::abs((*x.referenceRates)[i])) : kUndefined;
+  };
   return {
-      {"Rate kinematics", "Rates near lock",
-       "The body pitches at a steady 30 °/s through β = 90°. Play it (Space). Why do α̇ and γ̇ "
-       "explode near β = 90° while the body turns at a steady rate?",
-       [](AppState& s) { nearLockAt(s, 0.9); }, nullptr,
-       [](const AppState& s, const LabView& v) { whyAnswer(s, RatesView::of(v)); }, kLockFactor},
-      {"Rate kinematics", "Which one went wrong?",
-       "Three integrations started together with the same step h. Which one went wrong, and "
-       "when?",
-       [](AppState& s) { nearLockAt(s, 3.0); }, nullptr,
-       [](const AppState& s, const LabView& v) { whichAnswer(s, RatesView::of(v)); }, kErrors},
+      of("time", "s", "the time shown", 0, [](S, R, X x) { return x.t; }),
+      of("step_ms", "ms", "the integrations' step h", 0,
+         [](S s, R, X) { return 1000.0 * s.stepSeconds; }),
+      of("omega_norm", "°/s", "the body's steady rate |ω|", 0,
+         [](S s, R, X) { return s.omegaDegPerS.norm(); }),
+      of("q_dot_norm", "1/s", "|q̇| = |ω|/2 of the reference quaternion", 0,
+         [](S s, R, X x) { return quaternionRate(x.reference, comparisonOf(s).omega).norm(); }),
+      of("beta", "°", "the reference's middle angle β", 0,
+         [](S, R, X x) { return rad2deg(x.beta()); }),
+      of("lock_distance", "°", "how far the reference is from the lock", 0,
+         [](S, R, X x) { return rad2deg(x.referenceEuler.distanceToLock); }),
+      of("lock_factor", "", "the factor the Euler rates carry, 1/cos β (1/sin β for proper Euler)",
+         kLockFactor,
+         [](S, R, X x) {
+           const double d = x.referenceEuler.distanceToLock;
+           return d > 0.0 ? 1.0 / std::sin(d) : INFINITY;
+         }),
+      of("axes_det", "", "det[a1 a2 a3] of the gimbal axes at the reference: −cos β for Z-Y-X", 0,
+         [](S s, R, X x) {
+           return GimbalModel::of(s.sequence, rad2deg(1.0) * x.referenceEuler.angles, false)
+               .axes.det;
+         }),
+      of("alpha_rate", "°/s", "|α̇| of the reference (undefined at the lock)", 0,
+         [eulerRate](S, R, X x) { return eulerRate(x, 0); }),
+      of("gamma_rate", "°/s", "|γ̇| of the reference (undefined at the lock)", 0,
+         [eulerRate](S, R, X x) { return eulerRate(x, 2); }),
+      of("peak_alpha_rate", "°/s", "the run's largest |α̇|", 0,
+         [](S, R run, X) {
+           const RatesRun::Series& s = run.series();
+           double peak = 0.0;
+           for (double a : s.alphaRate) peak = std::isnan(a) ? peak : std::max(peak, a);
+           return peak;
+         }),
+      of("peak_alpha_rate_time", "s", "when the run's |α̇| is largest", 0,
+         [](S, R run, X) {
+           const RatesRun::Series& s = run.series();
+           const auto peak = std::max_element(
+               s.alphaRate.begin(), s.alphaRate.end(),
+               [](double a, double b) { return std::isnan(a) || (!std::isnan(b) && a < b); });
+           return s.t[static_cast<std::size_t>(peak - s.alphaRate.begin())];
+         }),
+      {"alpha_rate_table", "rad/s", "α̇ for r = 1 rad/s, γ = 45° at β = 0°, 89°, 89.9°, 89.99°",
+       kLockFactor,
+       [](const AppState&) {
+         const auto table = lessonAlphaRateTable();
+         Eigen::VectorXd v(static_cast<Eigen::Index>(table.size()));
+         for (std::size_t i = 0; i < table.size(); ++i) {
+           v[static_cast<Eigen::Index>(i)] = table[i].alphaDot;
+         }
+         return Eigen::MatrixXd(v);
+       }},
+      of("closest_lock_distance", "°", "the reference's closest approach to the lock", 0,
+         [](S, R run, X) { return closestApproach(run).distanceDeg; }),
+      of("closest_lock_time", "s", "when it is closest", 0,
+         [](S, R run, X) { return closestApproach(run).t; }),
+      of("euler_wrong_time", "s",
+         "when the Euler-angle RK4 first goes more than 0.1° wrong (undefined: never)", kErrors,
+         [](S, R run, X) {
+           const RatesRun::Series& s = run.series();
+           const auto wrong = std::find_if(s.errEulerDeg.begin(), s.errEulerDeg.end(),
+                                           [](double e) { return e > 0.1; });
+           return wrong == s.errEulerDeg.end()
+                      ? kUndefined
+                      : s.t[static_cast<std::size_t>(wrong - s.errEulerDeg.begin())];
+         }),
+      of("euler_error", "°", "how far the Euler-angle RK4 is off now", kErrors,
+         [](S, R, X x) { return x.errEulerDeg; }),
+      of("quaternion_error", "°", "how far the quaternion RK4 is off now", kErrors,
+         [](S, R, X x) { return x.errRk4Deg; }),
   };
 }
 

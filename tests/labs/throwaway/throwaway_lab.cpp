@@ -76,16 +76,9 @@ const std::vector<Parameter>& ThrowawayLab::parameters() const {
   return list;
 }
 
-std::vector<LessonStep> ThrowawayLab::lessonSteps() {
-  return {{"Throwaway", "Turn the bar", "What angle is the bar at?",
-           [](AppState& s) {
-             s.lab = kName;
-             s.section<ThrowawayState>().angleDeg = 42.0;
-           },
-           nullptr,
-           [](const AppState& s, const LabView&) {
-             ImGui::Text("%.0f°", s.section<ThrowawayState>().angleDeg);
-           }}};
+std::vector<Readout> ThrowawayLab::readouts() const {
+  return {{"angle", "°", "the bar's angle θ", 0,
+           [](const AppState& s) { return s.section<ThrowawayState>().angleDeg; }}};
 }
 
 std::unique_ptr<Labs> labsWithThrowaway() {

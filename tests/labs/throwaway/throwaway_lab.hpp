@@ -43,7 +43,7 @@ class ThrowawayLab : public Lab {
   const char* playNoun() const override { return "nothing"; }
   const char* playDescription() const override { return "nothing: the bar stands still"; }
 
-  std::vector<LessonStep> lessonSteps() override;
+  std::vector<Readout> readouts() const override;
 };
 
 // The built-in labs and this one after them (step 3, done by the test: Labs' second
