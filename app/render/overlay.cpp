@@ -18,7 +18,9 @@ namespace {
 // code may use any letter. U+0307 is the combining dot of α̇ (a rate), drawn over the
 // letter before it.
 constexpr const char* kExtraGlyphs = u8"°±−×·²³√≈≤≥⊗←→↑↓ᵀ‖∞₀̇";
-const ImWchar kGreek[] = {0x0391, 0x03C9, 0};
+// Beyond ImGui's default Latin-1: Latin Extended-A (Polish, Czech, Turkish, ... in a teacher's
+// lesson file) and Greek.
+const ImWchar kMoreLetters[] = {0x0100, 0x017F, 0x0386, 0x03CE, 0};
 
 ImU32 toImColor(const Eigen::Vector4f& color) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(color.x(), color.y(), color.z(), color.w()));
@@ -43,7 +45,7 @@ std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::str
 
   ImFontGlyphRangesBuilder builder;
   builder.AddRanges(io.Fonts->GetGlyphRangesDefault());
-  builder.AddRanges(kGreek);
+  builder.AddRanges(kMoreLetters);
   builder.AddText(kExtraGlyphs);
   builder.BuildRanges(&overlay->glyphRanges_);
   ImFont* body = io.Fonts->AddFontFromFileTTF(options.fontPath.c_str(), options.fontPixels, nullptr,

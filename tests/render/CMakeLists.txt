@@ -10,6 +10,8 @@ add_dependencies(render_test render_peer)
 # Every registered lab rendered headlessly, panels and all, and a lab from the test directory.
 gimbal_gtest(labs_render_test gl SOURCES labs_render_test.cpp
   LIBS gimbal_frame gimbal_render gimbal_labs gimbal_throwaway_lab)
+target_compile_definitions(labs_render_test PRIVATE
+  OTHER_LANGUAGES_LESSONS="${PROJECT_SOURCE_DIR}/tests/labs/lessons/other-languages.toml")
 
 # Not a test: costs of a 1280×720 frame and of PNG encoding, run by hand.
 if(GIMBAL_BENCHMARKS)

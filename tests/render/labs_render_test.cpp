@@ -3,9 +3,12 @@
 // (tests/labs/throwaway/) the same way.
 #include <gtest/gtest.h>
 
+#include <imgui_internal.h>  // ImTextCharFromUtf8
+
 #include <set>
 
 #include "frame/frame_composer.hpp"
+#include "labs/lessons.hpp"
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
 #include "render/headless_renderer.hpp"
@@ -103,6 +106,52 @@ TEST_F(EveryLab, ANewLabFromTheTestDirectoryRendersAndItsAngleMovesThePicture) {
   EXPECT_GT(distinctColours(at10), 50u);  // the sky, the bar, the panels' text
   EXPECT_GT(sceneDifference(at10, at60), 200) << "the bar did not turn";
   EXPECT_EQ(at60.rgba, again.rgba);
+}
+
+// Issue 21: a teacher's lesson file in German, French, Polish and Greek, drawn in the
+// lessons panel with the window's own font: every letter has its glyph (none falls back to
+// ImGui's "?"), and the answer reads as written.
+TEST_F(EveryLab, ALessonFileInOtherLanguagesDrawsEveryLetterFromTheFont) {
+  Labs labs;
+  Lessons lessons(labs, {loadLessonFile(OTHER_LANGUAGES_LESSONS, labs)});
+  AppState state;
+  lessons.go(0, state);
+  lessons.reveal();
+  std::string text;
+  std::vector<unsigned> missing;
+  frame::FrameSpec spec;
+  spec.width = 1280;
+  spec.height = 720;
+  spec.uiUnit = 1.0f;
+  frame::FrameHooks hooks;
+  hooks.panels = [&](const FrameLayout&, AppState& shown, const LabView&) {
+    ui::Transcript transcript;
+    ImGui::Begin("lessons");
+    bool open = true;
+    lessons.draw(shown, {}, open);
+    ImGui::End();
+    text = transcript.text();
+    for (const char* c = text.c_str(); *c;) {
+      unsigned codepoint = 0;
+      c += ImTextCharFromUtf8(&codepoint, c, nullptr);
+      if (codepoint >= ' ' && !ImGui::GetFont()->FindGlyphNoFallback(static_cast<ImWchar>(codepoint))) {
+        missing.push_back(codepoint);
+      }
+    }
+    return false;
+  };
+  std::string error;
+  renderer->renderFrame(
+      spec.width, spec.height,
+      [&](render::Renderer& r, render::Overlay& o, render::Framebuffer& target) {
+        frame::composeFrame(state, labs, spec, hooks, r, o, target);
+      },
+      error);
+  ASSERT_EQ(error, "");
+  EXPECT_NE(text.find("Πόσοι βαθμοί ελευθερίας μένουν;"), std::string::npos) << text;
+  EXPECT_NE(text.find("Effektive Freiheitsgrade: 1 bei e = 90.0°"), std::string::npos) << text;
+  EXPECT_NE(text.find("Zażółć gęślą jaźń"), std::string::npos) << text;
+  EXPECT_EQ(missing, std::vector<unsigned>()) << text;
 }
 
 }  // namespace
