@@ -111,11 +111,11 @@ sanitize: deps $(ASAN_DIR)/CMakeCache.txt
 
 # The libFuzzer targets of tests/fuzz (linked with -fsanitize=fuzzer against the sanitized
 # libraries above), each run for FUZZ_SECONDS on its committed seed corpus (fuzz_labs reads
-# state files and starts from fuzz_state's) plus what earlier runs here found
+# state files and starts from fuzz_state's, fuzz_lessons from the shipped lesson files) plus what earlier runs here found
 # ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
 # leak or a timeout fails; the input that did it is written to $(ASAN_DIR)/fuzz/findings/.
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := convert commands state labs layout core
+FUZZ_TARGETS := convert commands state labs lessons layout core
 FUZZ_OUT := $(ASAN_DIR)/fuzz
 fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers
@@ -124,6 +124,7 @@ fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 	  mkdir -p $(FUZZ_OUT)/corpus/$$t; \
 	  log=$(FUZZ_OUT)/logs/$$t.log; \
 	  seeds=tests/fuzz/corpus/$$t; if [ $$t = labs ]; then seeds=tests/fuzz/corpus/state; fi; \
+	  if [ $$t = lessons ]; then seeds=assets/lessons; fi; \
 	  if UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(ASAN_DIR)/tests/fuzz/fuzz_$$t \
 	      -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	      -artifact_prefix=$(FUZZ_OUT)/findings/$$t- \

@@ -1,4 +1,3 @@
-#include "cli/lesson_chapters.hpp"
 #include "cli/lessons_command.hpp"
 
 #include <CLI/CLI.hpp>
@@ -6,6 +5,7 @@
 #include <memory>
 
 #include "cli/errors.hpp"
+#include "cli/lesson_chapters.hpp"
 #include "cli/output.hpp"
 #include "labs/state_file.hpp"
 #include "text/printable.hpp"

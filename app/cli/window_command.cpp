@@ -126,7 +126,8 @@ void runWindowCommand(const Options& opt) {
   w.benchFrames = opt.benchFrames.value_or(0);
   w.screenshotDir = opt.screenshotDir.value_or("");
   w.newStateFile = newStateFile;
-  if (opt.lessonsOnly && opt.lessons.empty()) throw UsageError("--lessons-only needs --lessons FILE");
+  if (opt.lessonsOnly && opt.lessons.empty())
+    throw UsageError("--lessons-only needs --lessons FILE");
   if (!opt.lessons.empty()) w.lessons = lessonChapters(opt.lessons, opt.lessonsOnly);
   if (opt.stateFile) {
     w.statePath = *opt.stateFile;

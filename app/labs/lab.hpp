@@ -84,8 +84,8 @@ class LabView {
 // of the lab's own (a target that starts to slide, an exercise's pass) and live controls
 // drawn with the question.
 struct LessonActivity {
-  std::string name;         // "slide": as lesson files name it
-  std::string description;  // one line, for `gimbal-lab lessons readouts`
+  std::string name;                         // "slide": as lesson files name it
+  std::string description;                  // one line, for `gimbal-lab lessons readouts`
   std::function<void(AppState&)> setUp;     // after the step's state; may be empty
   std::function<bool(AppState&)> controls;  // returns whether they changed the state; may be empty
 };

@@ -1,16 +1,19 @@
 #include "labs/lesson_file.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
 
 #include "labs/state_file.hpp"
 #include "lessons_data.hpp"
 #include "state/presets.hpp"
+#include "text/printable.hpp"
 
 namespace gimbal::labs {
 
@@ -20,8 +23,9 @@ class FileErrors {
  public:
   FileErrors(const std::string& file, std::vector<std::string>& errors)
       : file_(file), errors_(errors) {}
+  // One line of printable text, whatever the file's keys and strings hold.
   void add(int line, const std::string& message) {
-    errors_.push_back(file_ + ":" + std::to_string(line) + ": " + message);
+    errors_.push_back(printable(file_ + ":" + std::to_string(line) + ": " + message));
   }
   void add(const toml::node& node, const std::string& message) {
     add(static_cast<int>(node.source().begin.line), message);
@@ -41,9 +45,9 @@ void checkKeys(const toml::table& table, const std::set<std::string_view>& known
     if (!known.count(key.str())) {
       std::string list;
       for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      errors.add(static_cast<int>(key.source().begin.line),
-                 "unknown key \"" + std::string(key.str()) + "\" in " + where + " (keys: " + list +
-                     ")");
+      errors.add(
+          static_cast<int>(key.source().begin.line),
+          "unknown key \"" + std::string(key.str()) + "\" in " + where + " (keys: " + list + ")");
     }
   }
 }
@@ -65,14 +69,14 @@ int textLine(const toml::node& node, std::string_view fileText) {
 
 // The line of byte `offset` of prose that starts on `line`.
 int lineAt(const ProseSource& p, std::size_t offset) {
-  return p.line + static_cast<int>(std::count(p.text.begin(), p.text.begin() +
-                                                                  static_cast<std::ptrdiff_t>(
-                                                                      std::min(offset, p.text.size())),
-                                              '\n'));
+  return p.line +
+         static_cast<int>(std::count(
+             p.text.begin(),
+             p.text.begin() + static_cast<std::ptrdiff_t>(std::min(offset, p.text.size())), '\n'));
 }
 
-bool readProse(const toml::node& node, const char* key, std::string_view fileText,
-               ProseSource& out, FileErrors& errors) {
+bool readProse(const toml::node& node, const char* key, std::string_view fileText, ProseSource& out,
+               FileErrors& errors) {
   const auto* s = node.as_string();
   if (!s) {
     errors.add(node, std::string(key) + " must be a string");
@@ -138,8 +142,7 @@ void readParagraph(const toml::node& node, std::string_view fileText, AnswerPara
 
 void readStep(const toml::table& t, const std::string& defaultLab, std::string_view fileText,
               LessonStepSource& step, FileErrors& errors) {
-  checkKeys(t,
-            {"title", "lab", "setup", "at", "activity", "question", "live", "answer", "conceal"},
+  checkKeys(t, {"title", "lab", "setup", "at", "activity", "question", "live", "answer", "conceal"},
             "a [[step]]", errors);
   step.lab = defaultLab;
   if (const toml::node* n = t.get("title")) step.title = stringOf(*n, "title", errors);
@@ -168,11 +171,12 @@ void readStep(const toml::table& t, const std::string& defaultLab, std::string_v
       for (auto&& [name, state] : *at) {
         const toml::table* keys = state.as_table();
         if (!keys) {
-          errors.add(state, "at." + std::string(name.str()) + " must be a table of state-file keys");
+          errors.add(state,
+                     "at." + std::string(name.str()) + " must be a table of state-file keys");
           continue;
         }
-        step.at.push_back({std::string(name.str()), jsonOf(*keys),
-                           static_cast<int>(name.source().begin.line)});
+        step.at.push_back(
+            {std::string(name.str()), jsonOf(*keys), static_cast<int>(name.source().begin.line)});
       }
     } else {
       errors.add(*n, "at must hold tables of named states ([step.at.NAME])");
@@ -206,6 +210,13 @@ void readStep(const toml::table& t, const std::string& defaultLab, std::string_v
       errors.add(*n, "conceal must be a list of readouts: [\"name\", ...]");
     }
   }
+}
+
+// The LINE of a "FILE:LINE: message", for sorting a file's messages.
+int lineOfMessage(const std::string& message) {
+  const std::size_t colon = message.find(": ");
+  const std::size_t before = message.rfind(':', colon - 1);
+  return std::atoi(message.c_str() + before + 1);
 }
 
 const LessonActivity* findActivity(const std::vector<LessonActivity>& activities,
@@ -252,11 +263,13 @@ ParsedLessons parseLessonFile(std::string_view text, const std::string& file) {
     LessonStepSource step;
     step.chapter = parsed.chapter.title;
     step.line = lineOf(node);
+    const std::size_t before = parsed.errors.size();
     if (const toml::table* t = node.as_table()) {
       readStep(*t, lab, text, step, errors);
     } else {
       errors.add(node, "each step is a [[step]] table");
     }
+    parsed.stepClean.push_back(parsed.errors.size() == before);
     parsed.chapter.steps.push_back(std::move(step));
   }
   return parsed;
@@ -275,7 +288,8 @@ void setUpStep(const LessonStepSource& step, Labs& labs, AppState& state) {
     }
   }
   s = stateFromJson(step.setupJson, s, labs);
-  if (s.lab != lab.name()) throw StateError(std::string("the scene is the step's lab, ") + lab.name());
+  if (s.lab != lab.name())
+    throw StateError(std::string("the scene is the step's lab, ") + lab.name());
   s.camera.reset();
   validateState(s, labs);
   if (!step.activity.empty()) {
@@ -352,9 +366,9 @@ std::vector<std::string> checkLessons(const LessonChapter& chapter, Labs& labs) 
       if (!findActivity(activities, step.activity)) {
         std::string names;
         for (const LessonActivity& a : activities) names += (names.empty() ? "" : ", ") + a.name;
-        errors.add(step.activityLine, "the " + step.lab + " lab has no activity \"" +
-                                          step.activity + "\"" +
-                                          (names.empty() ? " (it has none)" : " (its: " + names + ")"));
+        errors.add(step.activityLine,
+                   "the " + step.lab + " lab has no activity \"" + step.activity + "\"" +
+                       (names.empty() ? " (it has none)" : " (its: " + names + ")"));
         continue;
       }
     }
@@ -446,7 +460,15 @@ LessonChapter loadLessonFile(const std::string& path, Labs& labs) {
   if (in.bad()) throw LessonFileError(path + ": cannot read the file");
   ParsedLessons parsed = parseLessonFile(text.str(), path);
   std::vector<std::string> errors = std::move(parsed.errors);
-  if (errors.empty()) errors = checkLessons(parsed.chapter, labs);
+  // Every error at once: the steps that parsed are checked against the labs too.
+  LessonChapter parsedSteps{parsed.chapter.file, parsed.chapter.title, {}};
+  for (std::size_t i = 0; i < parsed.chapter.steps.size(); ++i) {
+    if (parsed.stepClean[i]) parsedSteps.steps.push_back(parsed.chapter.steps[i]);
+  }
+  for (std::string& e : checkLessons(parsedSteps, labs)) errors.push_back(std::move(e));
+  std::stable_sort(errors.begin(), errors.end(), [](const std::string& a, const std::string& b) {
+    return lineOfMessage(a) < lineOfMessage(b);
+  });
   if (!errors.empty()) {
     std::string message;
     for (const std::string& e : errors) message += (message.empty() ? "" : "\n") + e;

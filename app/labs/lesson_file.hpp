@@ -42,7 +42,7 @@ struct LessonStepSource {
   std::string chapter;
   std::string title;
   std::string lab;
-  int line = 0;       // of its [[step]]
+  int line = 0;        // of its [[step]]
   std::string preset;  // may be empty
   std::string setupJson = "{}";
   int setupLine = 0;
@@ -67,6 +67,7 @@ struct LessonChapter {
 struct ParsedLessons {
   LessonChapter chapter;
   std::vector<std::string> errors;
+  std::vector<bool> stepClean;  // per step: whether it parsed without an error
 };
 ParsedLessons parseLessonFile(std::string_view text, const std::string& file);
 

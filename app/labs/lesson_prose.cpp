@@ -114,7 +114,8 @@ Condition parseCondition(std::string_view text) {
     c.ref = parseRef(text, 0);
     return c;
   }
-  if (c.negated) throw ProseError{0, "\"not\" goes with a name alone: write the opposite comparison"};
+  if (c.negated)
+    throw ProseError{0, "\"not\" goes with a name alone: write the opposite comparison"};
   c.ref = parseRef(trim(text.substr(0, op)), 0);
   const bool twoChars = op + 1 < text.size() && text[op + 1] == '=';
   c.op = std::string(text.substr(op, twoChars ? 2 : 1));

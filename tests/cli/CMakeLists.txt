@@ -1,11 +1,13 @@
-# The commands that print numbers, run as real processes: `convert` and `simulate`, a file
-# per subject.
+# The commands that print numbers or check files, run as real processes: `convert`,
+# `simulate` and `lessons`, a file per subject.
 set(convert_SOURCES convert_test.cpp convert_extreme_test.cpp)
 set(simulate_SOURCES simulate_rates_test.cpp simulate_control_test.cpp
     simulate_interpolate_test.cpp simulate_platform_test.cpp simulate_bad_input_test.cpp)
-foreach(suite convert simulate)
+set(lessons_SOURCES lessons_cli_test.cpp)
+foreach(suite convert simulate lessons)
   gimbal_gtest(${suite}_cli_tests cpu SOURCES ${${suite}_SOURCES}
     LIBS gimbal_core gimbal_test_support nlohmann_json::nlohmann_json)
   target_compile_definitions(${suite}_cli_tests PRIVATE GIMBAL_LAB_EXE="$<TARGET_FILE:gimbal-lab>")
   add_dependencies(${suite}_cli_tests gimbal-lab)
 endforeach()
+target_compile_definitions(lessons_cli_tests PRIVATE LESSONS_DIR="${PROJECT_SOURCE_DIR}/assets/lessons")

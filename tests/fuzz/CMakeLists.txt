@@ -19,6 +19,8 @@ gimbal_fuzzer(state LIBS gimbal_labs)
 # Every lab's scene and panels for every state the parser accepts: only finite numbers.
 gimbal_fuzzer(labs LIBS gimbal_labs)
 target_include_directories(fuzz_labs PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# The lesson-file reader and checker, and the steps it lets through.
+gimbal_fuzzer(lessons LIBS gimbal_labs)
 # The layout file parser.
 gimbal_fuzzer(layout LIBS gimbal_window gimbal_labs)
 # The core conversions with their invariants.

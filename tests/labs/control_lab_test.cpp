@@ -1,7 +1,6 @@
 // The attitude-control lab without GL: its state section, its cached runs against fresh
 // runs of the core, the lessons' numbers from the live runs (docs/math.md §5),
 // its play, and what its scene shows.
-#include "lesson_step.hpp"
 #include "labs/control/control_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +14,7 @@
 #include "labs/control/control_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "lesson_step.hpp"
 #include "scene/spacecraft.hpp"
 
 namespace gimbal::labs::control {

@@ -1,7 +1,6 @@
 // The interpolation lab without GL: its state section, its kept run and the attitudes it
 // shows against the core, the lessons' numbers from the live paths, its play, and what its
 // scene draws (slerp's trails are circles about its axis, the Euler path's are not).
-#include "lesson_step.hpp"
 #include "labs/interpolate/interpolate_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 #include "labs/interpolate/interpolate_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "lesson_step.hpp"
 #include "state/presets.hpp"
 
 namespace gimbal::labs::interpolate {

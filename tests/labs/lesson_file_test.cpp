@@ -133,7 +133,8 @@ TEST(LessonFile, EachMistakeIsOneErrorWithItsFileAndLine) {
        "my.toml:9: the answer: the gunner lab has no readout \"ring_rate_factr\""},
       {"question = \"Q {at.e80.elevation}\"\nanswer = \"A\"\n",
        "my.toml:6: the question: the step has no state \"e80\""},
-      {"question = \"Q\"\nanswer = \"{elevation:.2}\"\n", "my.toml:7: answer: \".2\" is not a format"},
+      {"question = \"Q\"\nanswer = \"{elevation:.2}\"\n",
+       "my.toml:7: answer: \".2\" is not a format"},
       {"question = \"Q\"\nanswer = \"A {\"\n", "my.toml:7: answer: a '{' without its '}'"},
       {"question = \"Q {effective_dof:.0f}\"\nanswer = \"A\"\nconceal = [\"effective_dof\"]\n",
        "my.toml:6: the question shows \"effective_dof\", which the step conceals"},
@@ -207,8 +208,8 @@ gunner.elevation = 80
   std::vector<AnswerText> answer = renderAnswer(step, gunner, s, labs);
   ASSERT_EQ(answer.size(), 1u);  // the DOF is not lost at 25°
   char expected[64];
-  std::snprintf(expected, sizeof expected, "×%.2f now, ×%.2f at 80°.",
-                1 / std::cos(25 * kPi / 180), 1 / std::cos(80 * kPi / 180));
+  std::snprintf(expected, sizeof expected, "×%.2f now, ×%.2f at 80°.", 1 / std::cos(25 * kPi / 180),
+                1 / std::cos(80 * kPi / 180));
   EXPECT_EQ(answer[0].text, expected);
   s = stateFromJson(R"({"gunner": {"elevation": 90}})", s, labs);
   answer = renderAnswer(step, gunner, s, labs);

@@ -419,7 +419,8 @@ TEST_F(LessonSteps, RatesNearLockHidesTheFactorAndAnswersFromTheRun) {
   // docs/math.md §4's table: α̇ = r sin γ / cos β for r = 1 rad/s, γ = 45°.
   std::string table = "(";
   for (double beta : {0.0, 89.0, 89.9, 89.99}) {
-    table += format(table.size() > 1 ? ", %.4g" : "%.4g", std::sin(deg2rad(45)) / std::cos(deg2rad(beta)));
+    table += format(table.size() > 1 ? ", %.4g" : "%.4g",
+                    std::sin(deg2rad(45)) / std::cos(deg2rad(beta)));
   }
   EXPECT_SAYS(text, table + ") rad/s at β = 0°, 89°, 89.9° and 89.99°");
 }

@@ -61,7 +61,8 @@ TEST(NewLab, ItsLessonFileLoadsAfterTheBuiltInStepsSetsItUpAndAnswersFromItsRead
   EXPECT_EQ(s.lab, "throwaway");
   EXPECT_EQ(s.section<ThrowawayState>().angleDeg, 42.0);
   EXPECT_NO_THROW(validateState(s, *labs));
-  const std::vector<AnswerText> answer = renderAnswer(lessons.current(), lessons.stepLab(), s, *labs);
+  const std::vector<AnswerText> answer =
+      renderAnswer(lessons.current(), lessons.stepLab(), s, *labs);
   ASSERT_EQ(answer.size(), 1u);
   EXPECT_EQ(answer[0].text, "42°");
   // Without the lab registered, the file names an unknown lab.

@@ -1,7 +1,6 @@
 // The platform lab without GL: its state section, its kept run against a fresh core run bit
 // for bit, the presets' claims (the lamp on platform-pitch-over, the lock on platform-lock),
 // the lessons' numbers, its play, and what its scene draws.
-#include "lesson_step.hpp"
 #include "labs/platform/platform_lab.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 #include "labs/platform/platform_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "lesson_step.hpp"
 #include "scene/models.hpp"
 #include "state/presets.hpp"
 

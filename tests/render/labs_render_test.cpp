@@ -2,7 +2,6 @@
 // composer `snapshot` and the window use, and a lab added from the test directory
 // (tests/labs/throwaway/) the same way.
 #include <gtest/gtest.h>
-
 #include <imgui_internal.h>  // ImTextCharFromUtf8
 
 #include <set>
@@ -134,7 +133,8 @@ TEST_F(EveryLab, ALessonFileInOtherLanguagesDrawsEveryLetterFromTheFont) {
     for (const char* c = text.c_str(); *c;) {
       unsigned codepoint = 0;
       c += ImTextCharFromUtf8(&codepoint, c, nullptr);
-      if (codepoint >= ' ' && !ImGui::GetFont()->FindGlyphNoFallback(static_cast<ImWchar>(codepoint))) {
+      if (codepoint >= ' ' &&
+          !ImGui::GetFont()->FindGlyphNoFallback(static_cast<ImWchar>(codepoint))) {
         missing.push_back(codepoint);
       }
     }

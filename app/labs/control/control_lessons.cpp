@@ -51,8 +51,8 @@ bool dampingSlider(ControlState& s) {
 
 std::vector<Readout> ControlLab::readouts() const {
   // A readout of the run of the state's settings under its own law.
-  const auto of = [this](const char* name, const char* unit, const char* meaning,
-                         Readouts drawnAs, std::function<ReadoutValue(const ControlRun&)> f) {
+  const auto of = [this](const char* name, const char* unit, const char* meaning, Readouts drawnAs,
+                         std::function<ReadoutValue(const ControlRun&)> f) {
     return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
                      const ControlState& s = state.section<ControlState>();
                      return f(*run(s, s.law));
@@ -64,7 +64,9 @@ std::vector<Readout> ControlLab::readouts() const {
       {"law", "", "the control law, as the state file names it", 0,
        [](const AppState& s) { return std::string(lawName(s.section<ControlState>().law)); }},
       {"law_is_plain", "", "1 for the plain law u = −K_d ω − k ε_e, 0 for sign(η_e)", 0,
-       [](const AppState& s) { return s.section<ControlState>().law == ControlLaw::Plain ? 1.0 : 0.0; }},
+       [](const AppState& s) {
+         return s.section<ControlState>().law == ControlLaw::Plain ? 1.0 : 0.0;
+       }},
       {"k", "", "the gain k", 0, [](const AppState& s) { return s.section<ControlState>().k; }},
       {"v_top", "", "4k: V's potential at η_e = −1, the top of the hill", 0,
        [](const AppState& s) { return 4.0 * s.section<ControlState>().k; }},

@@ -102,9 +102,8 @@ std::vector<Readout> GimbalLab::readouts() const {
   // A readout of the model of the state's gimbal section.
   const auto of = [](const char* name, const char* unit, const char* meaning, Readouts drawnAs,
                      std::function<ReadoutValue(M)> f) {
-    return Readout{name, unit, meaning, drawnAs, [f](const AppState& s) {
-                     return f(modelOf(s.section<GimbalState>()));
-                   }};
+    return Readout{name, unit, meaning, drawnAs,
+                   [f](const AppState& s) { return f(modelOf(s.section<GimbalState>())); }};
   };
   const auto lockOnly = [](M m, double value) { return m.locked() ? value : kUndefined; };
   const auto slide = [] { return fromActiveRobust(nearestRotation(slideMatrix())); };
@@ -115,9 +114,7 @@ std::vector<Readout> GimbalLab::readouts() const {
       of("angles", "°", "(α, β, γ) in the order written", 0,
          [](M m) { return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.angles)); }),
       of("angles_reversed", "°", "(γ, β, α): the angles of the twin sequence", 0,
-         [](M m) {
-           return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.angles.reverse()));
-         }),
+         [](M m) { return Eigen::MatrixXd(Eigen::Vector3d(rad2deg(1.0) * m.angles.reverse())); }),
       of("intrinsic", "", "1 for an intrinsic sequence (capitals), 0 for extrinsic", 0,
          [](M m) { return m.sequence.intrinsic ? 1.0 : 0.0; }),
       of("rotation_matrix", "", "R, the active rotation matrix, as the panel shows it", 0,
@@ -129,8 +126,7 @@ std::vector<Readout> GimbalLab::readouts() const {
       of("determined", "", "at the lock, the one combination still determined: α−γ or α+γ",
          kDetermined,
          [](M m) { return m.locked() ? combinationSymbol(m.solution.combination) : ""; }),
-      of("determined_value", "°", "that combination's value (undefined off the lock)",
-         kDetermined,
+      of("determined_value", "°", "that combination's value (undefined off the lock)", kDetermined,
          [lockOnly](M m) { return lockOnly(m, rad2deg(m.solution.combinationValue)); }),
       of("determines_difference", "", "at the lock, 1 when α−γ is determined, 0 for α+γ",
          kDetermined,
@@ -143,8 +139,8 @@ std::vector<Readout> GimbalLab::readouts() const {
        [](const AppState& s) { return changeOfR(s.section<GimbalState>(), 1.0); }},
       {"opposite_change", "", "max |ΔR| when α moves by +30° and γ by −30°", 0,
        [](const AppState& s) { return changeOfR(s.section<GimbalState>(), -1.0); }},
-      of("fixed_entries", "", "at the lock, the entries of R that depend on β alone",
-         kLockLegend, [](M m) { return entriesWhere(m, true); }),
+      of("fixed_entries", "", "at the lock, the entries of R that depend on β alone", kLockLegend,
+         [](M m) { return entriesWhere(m, true); }),
       of("carrier_entries", "", "at the lock, the entries that carry the determined combination",
          kLockLegend, [](M m) { return entriesWhere(m, false); }),
       of("axes_det", "", "det[a1 a2 a3] of the gimbal axes: −cos β for Z-Y-X, 0 at the lock", 0,
@@ -157,7 +153,8 @@ std::vector<Readout> GimbalLab::readouts() const {
          [](M m) { return 1.0 + static_cast<int>(m.extraction.branch); }),
       of("eps_divisor", "", "what that branch divides by, 4|εi|", kEulerParams,
          [](M m) {
-           return 4.0 * std::abs(m.extraction.params.toVector()[static_cast<int>(m.extraction.branch)]);
+           return 4.0 *
+                  std::abs(m.extraction.params.toVector()[static_cast<int>(m.extraction.branch)]);
          }),
       of("trace_one_plus", "", "1 + r11 + r22 + r33, which the trace formula's ε4 needs",
          kEulerParams, [](M m) { return 1.0 + m.R.trace(); }),
@@ -187,15 +184,16 @@ std::vector<Readout> GimbalLab::readouts() const {
       of("twin", "", "the other sequence that gives this R with the angles reversed", 0,
          [](M m) { return twinOf(m.sequence).name(); }),
       of("case_flipped", "", "the sequence with only the case of its letters changed", 0,
-         [](M m) { return EulerSequence{m.sequence.axes, !m.sequence.intrinsic}.name(); }),
+         [](M m) {
+           return EulerSequence{m.sequence.axes, !m.sequence.intrinsic}.name();
+         }),
       of("case_flipped_distance", "°",
          "how far the case-flipped sequence's rotation, same angles, is from R", kConventions,
          [](M m) {
            const EulerSequence flipped{m.sequence.axes, !m.sequence.intrinsic};
            return degreesBetween(m.R, eulerToMatrix(flipped, m.angles));
          }),
-      of("eigen_code", "", "Eigen's call for this sequence (empty where it has none)",
-         kConventions,
+      of("eigen_code", "", "Eigen's call for this sequence (empty where it has none)", kConventions,
          [](M m) { return eigenEulerAnglesOf(eulerEquivalents(m.sequence, m.angles, m.R)).code; }),
       of("eigen_angles", "°", "what Eigen's eulerAngles returns for R, in its axes' order",
          kConventions, [](M m) { return eigenReturns(m.sequence, m.angles); }),

@@ -111,8 +111,8 @@ std::vector<Readout> GunnerLab::readouts() const {
        [this](const AppState&) { return exercise.settings.ringRateLimitDegPerS; }},
       {"lost_error", "°", "off by more than this, the target is lost", 0,
        [this](const AppState&) { return exercise.settings.lostErrorDeg; }},
-      {"peak_ring_rate", "°/s", "the ring rate the pass needs at its top, v/y (∞ straight overhead)",
-       0,
+      {"peak_ring_rate", "°/s",
+       "the ring rate the pass needs at its top, v/y (∞ straight overhead)", 0,
        [pass, this](const AppState&) {
          return pass(rad2deg(exercise.speed() / exercise.lateralOffset()));
        }},

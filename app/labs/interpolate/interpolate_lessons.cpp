@@ -9,21 +9,19 @@ namespace gimbal::labs::interpolate {
 
 std::vector<Readout> InterpolateLab::readouts() const {
   // A readout of the state's run.
-  const auto of = [this](std::string name, const char* unit, std::string meaning,
-                         Readouts drawnAs,
+  const auto of = [this](std::string name, const char* unit, std::string meaning, Readouts drawnAs,
                          std::function<ReadoutValue(const InterpolationRun&)> f) {
-    return Readout{std::move(name), unit, std::move(meaning), drawnAs,
-                   [this, f](const AppState& s) {
-                     return f(*runOf(s.section<InterpolateState>()));
-                   }};
+    return Readout{
+        std::move(name), unit, std::move(meaning), drawnAs,
+        [this, f](const AppState& s) { return f(*runOf(s.section<InterpolateState>())); }};
   };
   std::vector<Readout> list = {
-      of("shortest_turn", "°", "how far apart A and B are: the shortest turn between them",
-         kTurns, [](const InterpolationRun& r) { return r.shortestDeg(); }),
+      of("shortest_turn", "°", "how far apart A and B are: the shortest turn between them", kTurns,
+         [](const InterpolationRun& r) { return r.shortestDeg(); }),
       of("ends_dot", "", "q_A·q_B: negative when q_B is on the far side of the sphere", 0,
          [](const InterpolationRun& r) { return r.endsDot(); }),
-      of("slerp_turn", "°", "how far slerp turns from q_A to q_B as given (flipped or not)",
-         kTurns, [](const InterpolationRun& r) { return rad2deg(r.slerpTurn().angle); }),
+      of("slerp_turn", "°", "how far slerp turns from q_A to q_B as given (flipped or not)", kTurns,
+         [](const InterpolationRun& r) { return rad2deg(r.slerpTurn().angle); }),
   };
   const struct {
     Interpolation method;

@@ -45,8 +45,7 @@ bool limitSlider(PlatformState& s) {
 
 std::vector<Readout> PlatformLab::readouts() const {
   // A readout of the state's run and its sample at the state's time.
-  const auto of = [this](const char* name, const char* unit, const char* meaning,
-                         Readouts drawnAs,
+  const auto of = [this](const char* name, const char* unit, const char* meaning, Readouts drawnAs,
                          std::function<ReadoutValue(const PlatformRun&, const PlatformSample&)> f) {
     return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
                      const PlatformState& s = state.section<PlatformState>();

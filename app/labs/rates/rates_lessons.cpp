@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/gimbal_model.hpp"
 #include "core/kinematics.hpp"
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
-#include "core/gimbal_model.hpp"
 
 namespace gimbal::labs::rates {
 
@@ -34,17 +34,15 @@ Approach closestApproach(const RatesRun& run) {
 
 std::vector<Readout> RatesLab::readouts() const {
   // A readout of the state's run and its sample at the state's time.
-  const auto of = [this](const char* name, const char* unit, const char* meaning,
-                         Readouts drawnAs,
-                         std::function<ReadoutValue(const RatesState&, const RatesRun&,
-                                                    const RateSample&)>
-                             f) {
-    return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
-                     const RatesState& s = state.section<RatesState>();
-                     const std::shared_ptr<const RatesRun> run = runOf(s);
-                     return f(s, *run, run->sampleAt(s.time));
-                   }};
-  };
+  const auto of =
+      [this](const char* name, const char* unit, const char* meaning, Readouts drawnAs,
+             std::function<ReadoutValue(const RatesState&, const RatesRun&, const RateSample&)> f) {
+        return Readout{name, unit, meaning, drawnAs, [this, f](const AppState& state) {
+                         const RatesState& s = state.section<RatesState>();
+                         const std::shared_ptr<const RatesRun> run = runOf(s);
+                         return f(s, *run, run->sampleAt(s.time));
+                       }};
+      };
   using S = const RatesState&;
   using R = const RatesRun&;
   using X = const RateSample&;
