@@ -90,6 +90,7 @@ Prose parseProse(std::string_view text) {
 
 std::string renderProse(const Prose& prose,
                         const std::function<std::string(const Placeholder&)>& value) {
+  if (prose.literals.empty()) return "";  // no prose at all (a step without a live line)
   std::string text = prose.literals.front();
   for (std::size_t i = 0; i < prose.placeholders.size(); ++i) {
     text += value(prose.placeholders[i]) + prose.literals[i + 1];

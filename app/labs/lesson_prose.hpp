@@ -26,7 +26,8 @@ struct Placeholder {
   std::size_t offset = 0;  // of its '{' in the prose, for messages
 };
 
-// Prose cut at its placeholders: literal[0] placeholder[0] literal[1] ... literal[n].
+// Prose cut at its placeholders: literal[0] placeholder[0] literal[1] ... literal[n]; no
+// literal at all for none.
 struct Prose {
   std::vector<std::string> literals;
   std::vector<Placeholder> placeholders;

@@ -66,6 +66,8 @@ TEST(LessonProse, CutsAtPlaceholdersAndKeepsDoubledBraces) {
   EXPECT_EQ(p.placeholders[1].ref.readout, "ring_rate_factor");
   EXPECT_EQ(renderProse(p, [](const Placeholder& x) { return "<" + x.ref.readout + ">"; }),
             "e = <elevation>°, {not} <ring_rate_factor>");
+  // No prose at all (a step without a live line) renders as nothing: fuzz_lessons' first find.
+  EXPECT_EQ(renderProse(Prose{}, [](const Placeholder&) { return "?"; }), "");
 }
 
 TEST(LessonProse, NamesWhatIsWrongAndWhere) {
