@@ -458,7 +458,11 @@ LessonChapter loadLessonFile(const std::string& path, Labs& labs) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw LessonFileError(path + ": cannot read the file");
-  ParsedLessons parsed = parseLessonFile(text.str(), path);
+  return readLessonText(text.str(), path, labs);
+}
+
+LessonChapter readLessonText(const std::string& text, const std::string& file, Labs& labs) {
+  ParsedLessons parsed = parseLessonFile(text, file);
   std::vector<std::string> errors = std::move(parsed.errors);
   // Every error at once: the steps that parsed are checked against the labs too.
   LessonChapter parsedSteps{parsed.chapter.file, parsed.chapter.title, {}};

@@ -83,6 +83,8 @@ struct LessonFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 LessonChapter loadLessonFile(const std::string& path, Labs& labs);
+// The same for a file's text (the browser's file picker and links); `file` names it.
+LessonChapter readLessonText(const std::string& text, const std::string& file, Labs& labs);
 
 // Sets the step up in `state`: its lab's section at its defaults, the preset, the step's
 // keys, the lab's own camera; then its activity. Throws StateError.

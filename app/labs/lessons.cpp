@@ -7,13 +7,15 @@
 namespace gimbal::labs {
 
 Lessons::Lessons(Labs& labs, std::vector<LessonChapter> chapters) : labs_(labs) {
-  for (LessonChapter& chapter : chapters) {
-    for (LessonStepSource& step : chapter.steps) {
-      Lab* lab = &labs.of(step.lab);
-      steps_.push_back({lab, std::move(step)});
-    }
-  }
+  for (LessonChapter& chapter : chapters) append(std::move(chapter));
   if (steps_.empty()) throw std::logic_error("no lesson steps");
+}
+
+void Lessons::append(LessonChapter chapter) {
+  for (LessonStepSource& step : chapter.steps) {
+    Lab* lab = &labs_.of(step.lab);
+    steps_.push_back({lab, std::move(step)});
+  }
 }
 
 void Lessons::concealAnswers() {

@@ -16,6 +16,9 @@ class Lessons {
   // The chapters' steps in order, each checked against `labs` (checkLessons).
   explicit Lessons(Labs& labs, std::vector<LessonChapter> chapters = builtinLessons());
 
+  // Adds a chapter's steps after the others (a teacher's file, loaded in the browser).
+  void append(LessonChapter chapter);
+
   int stepCount() const { return static_cast<int>(steps_.size()); }
   int step() const { return step_; }
   const Lab& stepLab() const { return *steps_[static_cast<std::size_t>(step_)].lab; }

@@ -68,6 +68,25 @@ std::string stateFragment(const AppState& state) {
   return std::string(kStateKey) + encodeBase64Url(stateToJson(state, kOneLine));
 }
 
+FragmentParts splitFragment(const std::string& fragment) {
+  const std::string text = !fragment.empty() && fragment[0] == '#' ? fragment.substr(1) : fragment;
+  constexpr std::string_view kLessonsKey = "lessons=";
+  FragmentParts parts;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find('&', start), text.size());
+    const std::string part = text.substr(start, end - start);
+    if (startsWith(part, kLessonsKey)) {
+      parts.lessons = part.substr(kLessonsKey.size());
+    } else if (!part.empty()) {
+      // What is not the lessons' is the scene's, checked by stateFromFragment.
+      parts.scene += (parts.scene.empty() ? "" : "&") + part;
+    }
+    start = end + 1;
+  }
+  return parts;
+}
+
 std::optional<AppState> stateFromFragment(const std::string& fragment, const AppState& base) {
   const std::string text = !fragment.empty() && fragment[0] == '#' ? fragment.substr(1) : fragment;
   if (text.empty()) return std::nullopt;

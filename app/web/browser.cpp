@@ -38,6 +38,8 @@ EM_JS(void, js_share_link, (const char* fragment), {
 
 EM_JS(void, js_choose_state_file, (), { gimbalLabPage.chooseStateFile(); });
 
+EM_JS(void, js_fetch_lessons, (const char* url), { gimbalLabPage.fetchLessons(UTF8ToString(url)); });
+
 EM_JS(void, js_page_message, (const char* text), { gimbalLabPage.message(UTF8ToString(text)); });
 
 EM_JS(void, js_publish_widget_rects, (const char* lines), {
@@ -80,6 +82,8 @@ void downloadPng(const std::string& name, const render::Image& image) {
 void shareLink(const std::string& fragment) { js_share_link(fragment.c_str()); }
 
 void chooseStateFile() { js_choose_state_file(); }
+
+void fetchLessons(const std::string& url) { js_fetch_lessons(url.c_str()); }
 
 void pageMessage(const std::string& text) { js_page_message(text.c_str()); }
 

@@ -20,8 +20,11 @@ void downloadPng(const std::string& name, const render::Image& image);
 // keeps it as gimbalLab.link for the page's tests.
 void shareLink(const std::string& fragment);
 // Opens the browser's file picker; the chosen file's text comes back through the exported
-// gimbal_lab_load_state (web_main.cpp).
+// gimbal_lab_load_state, or gimbal_lab_load_lessons for a .toml (web_main.cpp).
 void chooseStateFile();
+// Fetches the lesson file at `url` (relative to the page, on the page's own site); its text
+// comes back through gimbal_lab_load_lessons, or a message in the page says why not.
+void fetchLessons(const std::string& url);
 // A line in the page's message box, over the canvas: the app's notices are in the scene, but
 // a message about the link itself must be readable by a test too.
 void pageMessage(const std::string& text);

@@ -1,6 +1,6 @@
 // The browser page's program: the window app on the page's canvas (web/browser.hpp), opening
 // the scene its link asks for (labs/state_link.hpp), or the default scene with a message in
-// the page when the link is bad.
+// the page when the link is bad; and the lesson file the link names, once fetched.
 #include <emscripten.h>
 
 #include <cstring>
@@ -28,6 +28,11 @@ extern "C" EMSCRIPTEN_KEEPALIVE void gimbal_lab_load_state(const char* name, con
   if (app) app->loadStateText(gimbal::printable(name), text);
 }
 
+// The page passes a lesson file: chosen in its file picker, or fetched for a #lessons= link.
+extern "C" EMSCRIPTEN_KEEPALIVE void gimbal_lab_load_lessons(const char* name, const char* text) {
+  if (app) app->loadLessonsText(gimbal::printable(name), text);
+}
+
 // The state as its JSON (a state file's text), for the page's tests; the caller frees it.
 extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_state_json() {
   return app ? strdup(gimbal::labs::stateToJson(app->state()).c_str()) : nullptr;
@@ -40,8 +45,9 @@ extern "C" EMSCRIPTEN_KEEPALIVE int gimbal_lab_idle() { return app && app->idle(
 int main() {
   using namespace gimbal;
   window::WindowOptions options;
+  const labs::FragmentParts link = labs::splitFragment(web::pageFragment());
   try {
-    if (auto linked = labs::stateFromFragment(web::pageFragment(), options.state)) {
+    if (auto linked = labs::stateFromFragment(link.scene, options.state)) {
       options.state = *linked;
     }
   } catch (const std::exception& e) {  // StateError, PresetError
@@ -52,5 +58,6 @@ int main() {
   if (web::coarsePointer()) options.fontScale = kTouchFontScale;
   static web::BrowserHost host;
   app = new window::WindowApp(options, host);
+  if (!link.lessons.empty()) web::fetchLessons(link.lessons);
   return app->run();
 }

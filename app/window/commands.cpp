@@ -291,6 +291,25 @@ void WindowApp::loadStateText(const std::string& name, const std::string& text) 
   }
 }
 
+void WindowApp::loadLessonsText(const std::string& name, const std::string& text) {
+  try {
+    labs::Labs checking;  // checking sets each step up, which is not for the labs shown
+    labs::LessonChapter chapter = labs::readLessonText(text, name, checking);
+    const int first = lessons_.stepCount();
+    const std::size_t added = chapter.steps.size();
+    lessons_.append(std::move(chapter));
+    showLessons_ = true;
+    lessons_.go(first, state_);
+    status("added " + std::to_string(added) + (added == 1 ? " lesson step" : " lesson steps") +
+           " from " + name);
+  } catch (const labs::LessonFileError& e) {
+    const std::string errors = e.what();
+    const std::size_t count = 1 + std::count(errors.begin(), errors.end(), '\n');
+    status("could not load the lessons from " + name + ": " + errors.substr(0, errors.find('\n')) +
+           (count > 1 ? " (and " + std::to_string(count - 1) + " more)" : ""));
+  }
+}
+
 void WindowApp::adopt(const AppState& loaded, const std::string& message) {
   state_ = loaded;
   stopLabs();

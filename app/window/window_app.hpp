@@ -47,6 +47,9 @@ class WindowApp {
   void wake() { pendingFrames_ = kFramesAfterEvent; }
   // A state file's text, chosen in the browser's file picker (`name` is the file's).
   void loadStateText(const std::string& name, const std::string& text);
+  // A lesson file's text (the browser's file picker or link): its steps are added after the
+  // others and the first of them is set up, or the status says what is wrong.
+  void loadLessonsText(const std::string& name, const std::string& text);
   const AppState& state() const { return state_; }
   // Nothing left to draw until the next event: no lab running, no frame owed to the last
   // event. The browser's tests wait for this instead of for a quiet spell (web_main.cpp).

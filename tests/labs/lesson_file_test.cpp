@@ -220,6 +220,25 @@ gunner.elevation = 80
   EXPECT_EQ(answer[1].text, "Lost.");
 }
 
+// Issue 21: det[a1 a2 a3] is one readout of the same name in both labs that show it, with
+// its sign: −cos β for Z-Y-X (the gimbal panel's −0.9063 at 25°).
+TEST(Readouts, TheGimbalAxesDeterminantReadsTheSameInTheGimbalAndTheRatesLab) {
+  Labs labs;
+  const AppState gimbal =
+      stateFromJson(R"({"scene": "gimbal", "gimbal": {"sequence": "ZYX", "angles": [10, 25, 30]}})",
+                    AppState{}, labs);
+  const AppState rates = stateFromJson(
+      R"({"scene": "rates", "rates": {"sequence": "ZYX", "start": [10, 25, 30], "time": 0}})",
+      AppState{}, labs);
+  const auto det = [&](const char* lab, const AppState& s) {
+    const std::vector<Readout> readouts = labs.of(lab).readouts();
+    return std::get<double>(findReadout(readouts, "axes_det")->value(s));
+  };
+  EXPECT_NEAR(det("gimbal", gimbal), -std::cos(25 * kPi / 180), 1e-12);
+  EXPECT_NEAR(det("rates", rates), -std::cos(25 * kPi / 180), 1e-9);
+  EXPECT_EQ(formatted(det("gimbal", gimbal), ".4f"), "-0.9063");
+}
+
 // The shipped chapters: clean, in order, twenty steps, the same on disk (where CI's
 // `lessons check` reads them) as compiled in.
 TEST(ShippedLessons, EveryFileChecksCleanAndMatchesWhatIsCompiledIn) {

@@ -50,6 +50,25 @@ TEST(StateLink, OpensAPresetByName) {
             labs::stateToJson(labs::stateFromJson(presetJson("gunner-80"), AppState{})));
 }
 
+TEST(StateLink, TheLessonFilePartComesApartFromTheScenesInEitherOrder) {
+  const FragmentParts both = splitFragment("#preset=gunner-80&lessons=my%20lessons.toml");
+  EXPECT_EQ(both.scene, "preset=gunner-80");
+  EXPECT_EQ(both.lessons, "my%20lessons.toml");
+  const FragmentParts first = splitFragment("lessons=a/b.toml&state=eyJ9");
+  EXPECT_EQ(first.scene, "state=eyJ9");
+  EXPECT_EQ(first.lessons, "a/b.toml");
+  const FragmentParts alone = splitFragment("#lessons=x.toml");
+  EXPECT_EQ(alone.scene, "");
+  EXPECT_EQ(alone.lessons, "x.toml");
+  EXPECT_EQ(stateFromFragment(alone.scene, AppState{}), std::nullopt);
+  const FragmentParts none = splitFragment("#preset=gunner-25");
+  EXPECT_EQ(none.scene, "preset=gunner-25");
+  EXPECT_EQ(none.lessons, "");
+  // Two scenes stay together, for stateFromFragment to refuse.
+  EXPECT_EQ(splitFragment("preset=a&preset=b").scene, "preset=a&preset=b");
+  EXPECT_THROW(stateFromFragment("preset=a&preset=b", AppState{}), PresetError);
+}
+
 TEST(StateLink, AnEmptyFragmentAsksForNothing) {
   EXPECT_FALSE(stateFromFragment("", AppState{}));
   EXPECT_FALSE(stateFromFragment("#", AppState{}));

@@ -184,5 +184,20 @@ export async function screenshot(page) {
   return decodePng(Buffer.from(await page.screenshot({type: "png"})));
 }
 
+// Presses Ctrl+O, gives the file picker `file` and waits until the app has said something
+// about it (the status is set when the file has been read; before, it asks for a file).
+// Resolves to what it said (gimbalLab.status).
+export async function chooseFile(page, file) {
+  const status = () => page.evaluate(() => window.gimbalLab.status);
+  const chooser = page.waitForFileChooser({timeout: 10000});
+  await pressAndSettle(page, "o", "Control");
+  const asked = await status();
+  await (await chooser).accept([file]);
+  await page.waitForFunction((text) => window.gimbalLab.status !== text, {timeout: 10000},
+                             asked);
+  await settle(page);
+  return status();
+}
+
 export const pageState = (page) => page.evaluate(() => window.gimbalLab.state());
 export const pageWidgets = (page) => page.evaluate(() => window.gimbalLab.widgets);

@@ -14,6 +14,7 @@ import dpr from "./groups/dpr.mjs";
 import files from "./groups/files.mjs";
 import goldens from "./groups/goldens.mjs";
 import input from "./groups/input.mjs";
+import lessons from "./groups/lessons.mjs";
 import link from "./groups/link.mjs";
 import nowebgl from "./groups/nowebgl.mjs";
 import timing from "./groups/timing.mjs";
@@ -21,7 +22,9 @@ import touch from "./groups/touch.mjs";
 import {startServer} from "./server.mjs";
 
 // timing first: its page is then the fresh browser's first, as a first visit would be.
-const GROUPS = {timing, goldens, input, link, corrupt, files, touch, dpr, nowebgl};
+const GROUPS = {timing, goldens, input, link, corrupt, files, lessons, touch, dpr, nowebgl};
+// Lesson files a teacher would put beside the page, for the lessons group's #lessons= link.
+const TEST_LESSONS = path.join(path.dirname(new URL(import.meta.url).pathname), "../labs/lessons");
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
               `[--only ${Object.keys(GROUPS).join("|")}]`;
 
@@ -80,7 +83,7 @@ async function main() {
     return 2;
   }
   fs.mkdirSync(options.out, {recursive: true});
-  const server = await startServer(options.site);
+  const server = await startServer(options.site, {"/test-lessons/": TEST_LESSONS});
   let chromium;
   try {
     chromium = await launchBrowser();

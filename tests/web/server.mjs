@@ -6,6 +6,7 @@ import http from "node:http";
 import path from "node:path";
 
 const TYPES = {
+  ".toml": "application/toml; charset=utf-8",
   ".html": "text/html; charset=utf-8",
   ".js": "text/javascript; charset=utf-8",
   ".mjs": "text/javascript; charset=utf-8",
@@ -17,12 +18,20 @@ const TYPES = {
   ".ico": "image/x-icon",
 };
 
-// Serves `root`; resolves to {url, close()} once listening. Every request gets the file's
-// whole body (no caching headers: each test page loads afresh, as a first visit would).
-export async function startServer(root) {
-  const base = path.resolve(root);
+// Serves `root`, and each folder of `mounts` ({"/prefix/": folder}) under its prefix, as
+// files a teacher puts beside the page; resolves to {url, close()} once listening. Every
+// request gets the file's whole body (no caching headers: each test page loads afresh, as a
+// first visit would).
+export async function startServer(root, mounts = {}) {
   const server = http.createServer((request, response) => {
-    const urlPath = decodeURIComponent(new URL(request.url, "http://x").pathname);
+    let urlPath = decodeURIComponent(new URL(request.url, "http://x").pathname);
+    let base = path.resolve(root);
+    for (const [prefix, folder] of Object.entries(mounts)) {
+      if (urlPath.startsWith(prefix)) {
+        base = path.resolve(folder);
+        urlPath = "/" + urlPath.slice(prefix.length);
+      }
+    }
     const file = path.join(base, urlPath.endsWith("/") ? urlPath + "index.html" : urlPath);
     if (!file.startsWith(base + path.sep)) {  // no "../" out of the site
       response.writeHead(403).end();

@@ -6,7 +6,8 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-import {focusCanvas, openPage, openScene, pageState, pressAndSettle, settle} from "../browser.mjs";
+import {chooseFile, focusCanvas, openPage, openScene, pageState, pressAndSettle,
+        settle} from "../browser.mjs";
 import {catchDownloads} from "../downloads.mjs";
 import {judge} from "../golden.mjs";
 import {decodePng, readPng} from "../images.mjs";
@@ -20,19 +21,6 @@ const BAD_FILES = {"bad-elevation.json": '{"gunner": {"elevation": "high"}}',
                    "not-json.json": "not json"};
 
 const status = (page) => page.evaluate(() => window.gimbalLab.status);
-
-// Presses Ctrl+O, gives the file picker `file` and waits until the app has said something
-// about it (the status is set when the file has been read; before, it asks for a file).
-async function loadFile(page, file) {
-  const chooser = page.waitForFileChooser({timeout: 10000});
-  await pressAndSettle(page, "o", "Control");
-  const asked = await status(page);
-  await (await chooser).accept([file]);
-  await page.waitForFunction((text) => window.gimbalLab.status !== text, {timeout: 10000},
-                             asked);
-  await settle(page);
-  return status(page);
-}
 
 export default async function files({browser, siteUrl, goldens, out, check, log}) {
   const downloads = await catchDownloads(browser);
@@ -85,7 +73,7 @@ export default async function files({browser, siteUrl, goldens, out, check, log}
     const page = await openScene(browser, siteUrl, "preset=gunner-25");
     check(jsonDifference(saved, await pageState(page)) !== null,
           "gunner-25's state is the one saved: loading it would show nothing");
-    const said = await loadFile(page, path.join(folder, STATE_FILE));
+    const said = await chooseFile(page, path.join(folder, STATE_FILE));
     log(`Ctrl+O ${STATE_FILE}: "${said}"`);
     check(said === `loaded the state from ${STATE_FILE}`,
           `after loading ${STATE_FILE} gimbalLab.status is "${said}"`);
@@ -95,7 +83,7 @@ export default async function files({browser, siteUrl, goldens, out, check, log}
 
     for (const [name, text] of Object.entries(BAD_FILES)) {
       fs.writeFileSync(path.join(folder, name), text);
-      const bad = await loadFile(page, path.join(folder, name));
+      const bad = await chooseFile(page, path.join(folder, name));
       log(`Ctrl+O ${name}: "${bad}"`);
       check(bad.startsWith(`could not load the state from ${name}: `) &&
             bad.endsWith("; kept the current state"),
