@@ -11,11 +11,12 @@ JOBS ?= $(shell nproc)
 # python3-scipy, nodejs and npm are the peers of tests/peers (the conventions Rosetta stone
 # checked by scipy and three.js); three.js itself is npm's, pinned in tests/peers/three.
 # emscripten builds the browser's page (make web) and chromium runs its tests (tests/web,
-# driven by puppeteer-core from npm, pinned there).
+# driven by puppeteer-core from npm, pinned there). libgif-dev and libimagequant-dev write
+# animated GIFs (snapshot -o NAME.gif); python3-pil decodes them in tests/snapshot as a peer.
 PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
-  libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev python3-glad fonts-dejavu-core \
+  libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev libgif-dev libimagequant-dev python3-glad fonts-dejavu-core \
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
-  ninja-build clang-14 libclang-rt-14-dev python3-scipy emscripten chromium
+  ninja-build clang-14 libclang-rt-14-dev python3-scipy python3-pil emscripten chromium
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)

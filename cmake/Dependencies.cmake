@@ -6,11 +6,14 @@ find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(PNG REQUIRED)
+# Animated GIFs: giflib writes them, libimagequant (pngquant's library) finds their palette.
+find_package(GIF 5 REQUIRED)
 
 # Dear ImGui 1.86: headers and libimgui.a, which bundles the GLFW backend and needs stb, so
 # wherever it lands on a link line glfw and stb must follow it; imgui.pc does not say so.
 # The one ImGui target, gimbal_imgui, is the archive itself with those dependencies, so
 # CMake orders them after it.
+pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
 pkg_check_modules(IMGUI REQUIRED imgui)
 find_library(IMGUI_ARCHIVE NAMES libimgui.a imgui HINTS ${IMGUI_LIBRARY_DIRS} REQUIRED)
 find_library(STB_LIBRARY stb HINTS ${IMGUI_LIBRARY_DIRS} REQUIRED)

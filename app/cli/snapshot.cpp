@@ -1,11 +1,16 @@
-// `gimbal-lab snapshot`: renders a preset or state headlessly to PNG, or a sweep of PNGs.
+// `gimbal-lab snapshot`: renders a preset or state headlessly to PNG, or a sweep of PNGs or
+// an animated GIF.
 // UI state → core model → scene → renderer → framebuffer → PNG, the window's path minus
 // the window.
 #include "cli/snapshot.hpp"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
@@ -22,6 +27,7 @@
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "render/gif.hpp"
 #include "render/headless_renderer.hpp"
 #include "rotation_input/rotation_input.hpp"
 #include "state/presets.hpp"
@@ -32,6 +38,9 @@ namespace gimbal::cli {
 namespace {
 
 constexpr int kMaxSweepFrames = 10000;
+// A GIF's frames are all kept until its palette is known: at most this many pixels in all
+// (600 MB of RGBA), e.g. 160 frames at 1280×720 or 650 at 640×360.
+constexpr double kMaxGifPixels = 150e6;
 
 struct SnapshotOptions {
   std::optional<std::string> preset;
@@ -47,8 +56,19 @@ struct SnapshotOptions {
   std::string backend = "auto";
   std::string output;
   std::string sweep;
+  bool bounce = false;
+  std::optional<int> fps;
+  bool loop = false;
+  bool once = false;
   bool listPresets = false;
 };
+
+bool isGif(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".gif";
+}
 
 // PARAM:FROM:TO:STEP, e.g. elevation:0:90:1. FROM and TO are both rendered.
 struct Sweep {
@@ -176,6 +196,18 @@ std::string framePath(const std::string& directory, std::size_t index) {
   return (std::filesystem::path(directory) / name).string();
 }
 
+// A GIF is written whole where -o says, so the folder it goes into must be there and
+// writable before the frames are drawn.
+void checkParentDirectory(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path dir = parent.empty() ? std::filesystem::path(".") : parent;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec) || ::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw UsageError("cannot write " + path + ": " + dir.string() +
+                     " is not an existing, writable directory");
+  }
+}
+
 class Snapshotter {
  public:
   Snapshotter(backends::Backend backend, bool highContrast) : highContrast_(highContrast) {
@@ -220,6 +252,33 @@ class Snapshotter {
   bool highContrast_;
 };
 
+// The frames as one animated GIF at -o: rendered one after another, each taken into the
+// palette as it comes, then encoded and written whole.
+void writeGif(Snapshotter& snapshotter, const std::vector<AppState>& frames,
+              const SnapshotOptions& opt) {
+  render::GifEncoder encoder;
+  for (const AppState& frame : frames)
+    encoder.add(snapshotter.render(frame, opt.width, opt.height));
+  render::GifOptions options;
+  options.fps = opt.fps.value_or(options.fps);
+  options.loop = !opt.once;
+  std::string bytes;
+  try {
+    bytes = encoder.encode(options);
+  } catch (const render::GifError& e) {
+    throw RuntimeFailure(e.what());
+  }
+  try {
+    writeFileAtomically(opt.output, bytes);
+  } catch (const FileError& e) {
+    throw UsageError(e.what());
+  }
+  print("wrote " + opt.output + " (" + std::to_string(frames.size()) + " frames at " +
+        std::to_string(options.fps) + " fps, " + (options.loop ? "looping" : "once") + ", " +
+        std::to_string(opt.width) + "x" + std::to_string(opt.height) + ", " +
+        std::to_string((bytes.size() + 512) / 1024) + " KiB, " + snapshotter.backendName() + ")\n");
+}
+
 void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
   if (opt.listPresets && mode == CommandMode::kCheckOnly) return;
   if (opt.listPresets) {
@@ -233,9 +292,44 @@ void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
   if (!backends::parseBackend(opt.backend, backend)) {
     throw UsageError("unknown backend " + quoteValue(opt.backend) + "; valid: osmesa, egl, auto");
   }
+  const bool gif = isGif(opt.output);
+  if (gif && opt.sweep.empty()) {
+    throw UsageError("a GIF is an animation: give it --sweep PARAM:FROM:TO:STEP (or -o NAME.png)");
+  }
+  if (!gif && (opt.fps || opt.loop || opt.once)) {
+    throw UsageError("--fps, --loop and --once are for an animated GIF (-o NAME.gif)");
+  }
+  if (opt.bounce && opt.sweep.empty()) throw UsageError("--bounce needs --sweep");
+  if (opt.fps && (*opt.fps < 1 || *opt.fps > render::kMaxGifFps)) {
+    throw UsageError("--fps must be within 1.." + std::to_string(render::kMaxGifFps) +
+                     " (browsers slow a GIF of more to 10), got " + std::to_string(*opt.fps));
+  }
   const AppState state = resolveState(opt);
-  const std::optional<Sweep> sweep =
+  std::optional<Sweep> sweep =
       opt.sweep.empty() ? std::nullopt : std::optional<Sweep>(parseSweep(opt.sweep));
+  if (sweep && opt.bounce) {
+    if (sweep->values.size() * 2 > kMaxSweepFrames) {
+      throw UsageError("--bounce would make more than " + std::to_string(kMaxSweepFrames) +
+                       " frames");
+    }
+    // There and back: the values again, backwards, without repeating either end.
+    std::vector<double>& v = sweep->values;
+    if (v.size() > 2) {
+      const std::vector<double> back(v.rbegin() + 1, v.rend() - 1);
+      v.insert(v.end(), back.begin(), back.end());
+    }
+  }
+  if (gif) {
+    const double pixels = static_cast<double>(sweep->values.size()) * opt.width * opt.height;
+    if (pixels > kMaxGifPixels) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "a GIF of %zu frames of %dx%d is %.1f million pixels; the limit is %.0f "
+                    "million (e.g. 160 frames at 1280x720, 650 at 640x360)",
+                    sweep->values.size(), opt.width, opt.height, pixels / 1e6, kMaxGifPixels / 1e6);
+      throw UsageError(text);
+    }
+  }
   // Every frame's state is made and checked before the first renders, so a bad range
   // writes nothing.
   std::vector<AppState> frames;
@@ -249,6 +343,11 @@ void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
         throw UsageError("--sweep " + sweep->parameter + " = " + numberText(v) + ": " + e.what());
       }
     }
+  }
+  if (gif) {
+    checkOutput(opt.output);
+    checkParentDirectory(opt.output);
+  } else if (sweep) {
     if (mode == CommandMode::kCheckOnly) return;  // before the directory is made
     std::error_code ec;
     std::filesystem::create_directories(opt.output, ec);
@@ -260,6 +359,10 @@ void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
   if (mode == CommandMode::kCheckOnly) return;
 
   Snapshotter snapshotter(backend, opt.highContrast);
+  if (gif) {
+    writeGif(snapshotter, frames, opt);
+    return;
+  }
   if (!sweep) {
     writeImage(snapshotter.render(state, opt.width, opt.height), opt.output);
     print("wrote " + opt.output + " (" + std::to_string(opt.width) + "x" +
@@ -307,10 +410,18 @@ void addSnapshotCommand(CLI::App& app, CommandMode mode) {
   cmd->add_flag("--high-contrast", opt->highContrast,
                 "the window's high-contrast theme (H): dark sky, opaque lines, boxed labels");
   cmd->add_option("--backend", opt->backend, "osmesa | egl | auto (default: OSMesa, then EGL)");
-  cmd->add_option("-o,--output", opt->output, "the PNG to write (a directory with --sweep)");
+  cmd->add_option("-o,--output", opt->output,
+                  "the PNG to write; with --sweep a directory of PNGs, or an animated GIF "
+                  "(NAME.gif)");
   cmd->add_option("--sweep", opt->sweep,
                   "PARAM:FROM:TO:STEP, PARAM one of " + sweepParameterNames() +
-                      ": write frame-0000.png, frame-0001.png, ... into the -o directory");
+                      ": write frame-0000.png, frame-0001.png, ... into the -o directory, or "
+                      "the frames of the -o GIF");
+  cmd->add_flag("--bounce", opt->bounce, "the sweep there and back");
+  cmd->add_option("--fps", opt->fps, "the GIF's frames per second, 1..50 (default 25)")
+      ->check(wholeNumber<int>());
+  auto* loop = cmd->add_flag("--loop", opt->loop, "the GIF plays forever (the default)");
+  cmd->add_flag("--once", opt->once, "the GIF plays once")->excludes(loop);
   cmd->add_flag("--list-presets", opt->listPresets, "list the presets and exit");
   cmd->footer(R"(Flags override the preset's or state file's values. The output is written to a
 temporary file beside it and renamed, so a half-written PNG is never left behind.
@@ -319,6 +430,8 @@ EXAMPLES
   gimbal-lab snapshot --preset gunner-90 -o zenith.png
   gimbal-lab snapshot --preset gimbal-zyx-lock --euler ZYX 40 -90 15 -o minus90.png
   gimbal-lab snapshot --preset gunner-25 --sweep elevation:0:90:1 -o frames/
+  gimbal-lab snapshot --preset gunner-25 --sweep elevation:0:90:1 --width 640 --height 360 \
+      --bounce -o gunner.gif
   gimbal-lab snapshot --preset control-unwinding --sweep time:0:30:0.25 -o run/)");
   cmd->callback([opt, mode] { runSnapshot(*opt, mode); });
 }

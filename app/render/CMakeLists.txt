@@ -44,7 +44,7 @@ add_library(gimbal_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(gimbal_glad PUBLIC ${GLAD_DIR}/include)
 set_target_properties(gimbal_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The desktop backends (OSMesa, EGL, GLFW), PNG files and the headless renderer.
+# The desktop backends (OSMesa, EGL, GLFW), PNG files, animated GIFs and the headless renderer.
 target_sources(gimbal_render PRIVATE
   ${PROJECT_SOURCE_DIR}/app/backends/gl_context.cpp
   ${PROJECT_SOURCE_DIR}/app/backends/osmesa_context.cpp
@@ -52,6 +52,7 @@ target_sources(gimbal_render PRIVATE
   ${PROJECT_SOURCE_DIR}/app/backends/glfw_context.cpp
   imgui_impl_opengl3_glad.cpp
   image.cpp
+  gif.cpp
   headless_renderer.cpp)
 target_include_directories(gimbal_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
 # Each backend includes its system's GL headers, which must not come before glad's in another
@@ -66,4 +67,4 @@ set_source_files_properties(
 set_source_files_properties(imgui_impl_opengl3_glad.cpp PROPERTIES
   INCLUDE_DIRECTORIES /usr/include/imgui/backends)
 target_link_libraries(gimbal_render
-  PRIVATE gimbal_glad gimbal_files glfw PNG::PNG ${CMAKE_DL_LIBS})
+  PRIVATE gimbal_glad gimbal_files glfw PNG::PNG GIF::GIF PkgConfig::IMAGEQUANT ${CMAKE_DL_LIBS})

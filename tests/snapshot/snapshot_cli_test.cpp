@@ -9,6 +9,7 @@
 
 #include "image_compare.hpp"
 #include "run_command.hpp"
+#include "snapshot_fixture.hpp"
 
 namespace gimbal {
 namespace {
@@ -17,18 +18,9 @@ namespace fs = std::filesystem;
 using test::CommandResult;
 using test::RgbaImage;
 
-class Snapshot : public ::testing::Test {
+class Snapshot : public test::SnapshotFixture {
  protected:
-  fs::path dir = fs::temp_directory_path() / ("gimbal-snapshot-test-" + std::to_string(getpid()));
-  void SetUp() override { fs::create_directories(dir); }
-  void TearDown() override { fs::remove_all(dir); }
-
-  std::string path(const std::string& name) const { return (dir / name).string(); }
-
-  CommandResult snapshot(std::vector<std::string> args) const {
-    args.insert(args.begin(), "snapshot");
-    return test::runCommand(GIMBAL_LAB_EXE, args);
-  }
+  Snapshot() : SnapshotFixture("snapshot") {}
 
   // A small --no-ui render, for the tests that only need the scene's pixels.
   RgbaImage render(std::vector<std::string> args, const std::string& name) const {
