@@ -5,37 +5,64 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace gimbal::render {
 
 namespace {
 
-// The rectangle of pixels whose indices differ between two frames; a 1×1 one when none do
-// (a GIF frame has at least one pixel).
+constexpr int kUnchanged = 255;  // the palette index of a pixel the frame leaves as it was
+
 struct Rect {
   int x = 0, y = 0, width = 1, height = 1;
 };
 
-Rect changedRect(const std::vector<GifByteType>& a, const std::vector<GifByteType>& b, int width,
-                 int height) {
+// The rectangle around the pixels of `frame` that are not kUnchanged; 1×1 when there are none
+// (a GIF frame has at least one pixel).
+Rect changedRect(const std::vector<GifByteType>& frame, int width, int height) {
   int left = width, right = -1, top = height, bottom = -1;
   for (int y = 0; y < height; ++y) {
-    const GifByteType* ra = &a[static_cast<std::size_t>(y) * width];
-    const GifByteType* rb = &b[static_cast<std::size_t>(y) * width];
-    if (std::memcmp(ra, rb, static_cast<std::size_t>(width)) == 0) continue;
+    const GifByteType* row = &frame[static_cast<std::size_t>(y) * width];
+    int x0 = 0;
+    while (x0 < width && row[x0] == kUnchanged) ++x0;
+    if (x0 == width) continue;
+    int x1 = width - 1;
+    while (row[x1] == kUnchanged) --x1;
     top = std::min(top, y);
     bottom = y;
-    int x0 = 0;
-    while (ra[x0] == rb[x0]) ++x0;
-    int x1 = width - 1;
-    while (ra[x1] == rb[x1]) --x1;
     left = std::min(left, x0);
     right = std::max(right, x1);
   }
   if (bottom < 0) return {};
   return {left, top, right - left + 1, bottom - top + 1};
 }
+
+// Each colour's nearest palette entry (no dithering: the same colour always gets the same
+// index), found once and kept in a table of every 24-bit colour: the frames of a sweep share
+// most of their colours, so the search runs once per colour, not once per pixel.
+class NearestColour {
+ public:
+  explicit NearestColour(const liq_palette& palette)
+      : palette_(palette), table_(std::size_t{1} << 24, kUnchanged) {}
+  GifByteType of(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    GifByteType& index = table_[std::size_t{r} << 16 | std::size_t{g} << 8 | b];
+    if (index == kUnchanged) index = search(r, g, b);
+    return index;
+  }
+
+ private:
+  GifByteType search(int r, int g, int b) const {
+    int best = 0, bestDistance = 1 << 30;
+    for (unsigned i = 0; i < palette_.count; ++i) {
+      const liq_color& c = palette_.entries[i];
+      const int dr = c.r - r, dg = c.g - g, db = c.b - b;
+      const int distance = dr * dr + dg * dg + db * db;
+      if (distance < bestDistance) best = static_cast<int>(i), bestDistance = distance;
+    }
+    return static_cast<GifByteType>(best);
+  }
+  const liq_palette& palette_;
+  std::vector<GifByteType> table_;  // kUnchanged: not looked up yet
+};
 
 int appendBytes(GifFileType* gif, const GifByteType* data, int length) {
   static_cast<std::string*>(gif->UserData)
@@ -63,7 +90,13 @@ struct GifEncoder::Quantizer {
 
 GifEncoder::GifEncoder() : quantizer_(std::make_unique<Quantizer>()) {
   if (!quantizer_->attr) throw GifError("GIF encoding failed: libimagequant has no memory");
-  liq_set_max_colors(quantizer_->attr, 256);
+  // 255 colours: the last index is the transparent one, for the pixels a frame leaves as
+  // they were, whose long runs the LZW coder packs into little.
+  liq_set_max_colors(quantizer_->attr, kUnchanged);
+  // The fastest palette search: on a 90-frame 640×360 gunner sweep it takes the GIF from
+  // 1.4 to 1.0 times the PNG frames' time, and its worst frame from 43.0 to 41.9 dB PSNR
+  // (README, Animations).
+  liq_set_speed(quantizer_->attr, 10);
   quantizer_->histogram = liq_histogram_create(quantizer_->attr);
   if (!quantizer_->histogram) throw GifError("GIF encoding failed: libimagequant has no memory");
 }
@@ -105,7 +138,6 @@ std::string GifEncoder::encode(const GifOptions& options) {
     throw GifError("GIF encoding failed: libimagequant found no palette");
   }
   const std::unique_ptr<liq_result, void (*)(liq_result*)> owned(result, liq_result_destroy);
-  liq_set_dithering_level(result, 0.0f);
   const liq_palette* palette = liq_get_palette(result);
 
   // GIF palettes have 2^k entries: the rest stay black and unused.
@@ -136,34 +168,43 @@ std::string GifEncoder::encode(const GifOptions& options) {
       check(EGifPutExtensionBlock(gif, 3, loop), gif, "loop");
       check(EGifPutExtensionTrailer(gif), gif, "loop");
     }
-    std::vector<GifByteType> previous, indices(static_cast<std::size_t>(width) * height);
+    NearestColour nearest(*palette);
+    // What a viewer shows so far, as palette indices; each frame writes only the pixels that
+    // differ from it, and leaves the others kUnchanged (transparent).
+    std::vector<GifByteType> shown, indices(static_cast<std::size_t>(width) * height);
     for (std::size_t i = 0; i < frames_.size(); ++i) {
-      liq_image* image =
-          liq_image_create_rgba(quantizer_->attr, frames_[i].rgba.data(), width, height, 0);
-      const liq_error remapped =
-          image ? liq_write_remapped_image(result, image, indices.data(), indices.size())
-                : LIQ_OUT_OF_MEMORY;
-      if (image) liq_image_destroy(image);
-      if (remapped != LIQ_OK) throw GifError("GIF encoding failed: libimagequant could not remap");
+      const std::vector<std::uint8_t>& rgba = frames_[i].rgba;
+      for (std::size_t p = 0; p < indices.size(); ++p) {
+        indices[p] = nearest.of(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
+      }
       frames_[i] = Image{};  // its pixels are indices now
+      const bool first = shown.empty();
+      if (first) {
+        shown = indices;
+      } else {
+        for (std::size_t p = 0; p < indices.size(); ++p) {
+          if (shown[p] == indices[p]) {
+            indices[p] = kUnchanged;
+          } else {
+            shown[p] = indices[p];
+          }
+        }
+      }
 
       GraphicsControlBlock control{};
       control.DisposalMode = DISPOSE_DO_NOT;  // the next frame paints over this one
       control.DelayTime = gifFrameDelay(static_cast<int>(i), options.fps);
-      control.TransparentColor = NO_TRANSPARENT_COLOR;
+      control.TransparentColor = first ? NO_TRANSPARENT_COLOR : kUnchanged;
       GifByteType extension[4];
       EGifGCBToExtension(&control, extension);
       check(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, 4, extension), gif, "delay");
 
-      const Rect r = previous.empty() ? Rect{0, 0, width, height}
-                                      : changedRect(previous, indices, width, height);
+      const Rect r = first ? Rect{0, 0, width, height} : changedRect(indices, width, height);
       check(EGifPutImageDesc(gif, r.x, r.y, r.width, r.height, false, nullptr), gif, "frame");
       for (int y = r.y; y < r.y + r.height; ++y) {
         check(EGifPutLine(gif, &indices[static_cast<std::size_t>(y) * width + r.x], r.width), gif,
               "pixels");
       }
-      previous.swap(indices);
-      indices.resize(previous.size());
     }
     const int closed = EGifCloseFile(gif, &error);  // which frees it, even when it fails
     gif = nullptr;

@@ -62,7 +62,9 @@ DecodedGif decodeGif(const std::string& path) {
     const ColorMapObject* map = desc.ColorMap ? desc.ColorMap : gif->SColorMap;
     for (int y = 0; y < desc.Height; ++y) {
       for (int x = 0; x < desc.Width; ++x) {
-        const GifColorType c = map->Colors[image.RasterBits[y * desc.Width + x]];
+        const int index = image.RasterBits[y * desc.Width + x];
+        if (index == control.TransparentColor) continue;  // left as the frame before had it
+        const GifColorType c = map->Colors[index];
         std::uint8_t* p = &canvas.rgba[((desc.Top + y) * d.width + desc.Left + x) * 4];
         p[0] = c.Red, p[1] = c.Green, p[2] = c.Blue, p[3] = 255;
       }
