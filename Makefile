@@ -23,7 +23,7 @@ NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)
 THREE_DIR := tests/peers/three
 WEB_TESTS_DIR := tests/web
 
-.PHONY: deps debian-deps build test sanitize fuzz soak run bench screenshots format clean web web-serve
+.PHONY: deps debian-deps build test sanitize fuzz soak run bench screenshots animations format clean web web-serve
 
 deps: debian-deps $(THREE_DIR)/node_modules/.package-lock.json $(WEB_TESTS_DIR)/node_modules/.package-lock.json
 
@@ -167,6 +167,18 @@ soak: deps build
 bench: deps build
 	./$(BUILD_DIR)/tests/bench/gimbal-bench
 	./$(BUILD_DIR)/tests/bench/gimbal-snapshot-bench
+	tests/bench/gif_bench.sh $(GL)
+
+# The README's animations: sweeps of the states in assets/animations/ as GIFs in
+# screenshots/ (open each before committing it).
+ANIMATION = $(GL) snapshot --width 640 --height 360
+animations: deps build
+	$(ANIMATION) --state assets/animations/gunner-sweep.json --sweep elevation:0:90:2 --bounce \
+	  -o screenshots/gunner-sweep.gif
+	$(ANIMATION) --state assets/animations/gimbal-lock.json --sweep beta:0:90:2 --bounce \
+	  -o screenshots/gimbal-lock.gif
+	$(ANIMATION) --state assets/animations/control-unwinding.json --sweep time:0:30:0.25 \
+	  -o screenshots/control-unwinding.gif
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
