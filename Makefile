@@ -68,8 +68,10 @@ WEB_PORT ?= 8080
 EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
 web: debian-deps
 	app/web/fetch_imgui_source.sh $(WEB_DIR)
+	app/web/fetch_encoder_sources.sh $(WEB_DIR)
 	@test -f $(WEB_DIR)/CMakeCache.txt || $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=Release -DIMGUI_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)/imgui-1.86
+	  -DCMAKE_BUILD_TYPE=Release -DIMGUI_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)/imgui-1.86 \
+	  -DENCODER_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR) -j$(JOBS)
 	@echo "make web: the page is in $(WEB_DIR)/site/; make web-serve serves it"
 

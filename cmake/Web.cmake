@@ -26,6 +26,27 @@ file(CREATE_LINK /usr/include/toml++ ${WEB_INCLUDE_LINKS}/toml++ SYMBOLIC)
 add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
 target_include_directories(tomlplusplus::tomlplusplus SYSTEM INTERFACE ${WEB_INCLUDE_LINKS})
 
+# The GIF encoder's libraries (render/gif.cpp) from their Debian source packages, which
+# `make web` fetches (app/web/fetch_encoder_sources.sh), under the names the desktop finds.
+# Where `make web` fetches them: the build folder itself.
+set(ENCODER_SOURCE_DIR ${CMAKE_BINARY_DIR} CACHE PATH "giflib 5.2.1 and libimagequant 2.17.0 sources")
+set(GIFLIB_DIR ${ENCODER_SOURCE_DIR}/giflib-5.2.1)
+set(IMAGEQUANT_DIR ${ENCODER_SOURCE_DIR}/libimagequant-2.17.0)
+if(NOT EXISTS ${GIFLIB_DIR}/egif_lib.c OR NOT EXISTS ${IMAGEQUANT_DIR}/libimagequant.c)
+  message(FATAL_ERROR "ENCODER_SOURCE_DIR (${ENCODER_SOURCE_DIR}) has not the encoder sources; `make web` fetches them")
+endif()
+add_library(gimbal_giflib STATIC ${GIFLIB_DIR}/egif_lib.c ${GIFLIB_DIR}/gif_err.c
+  ${GIFLIB_DIR}/gif_hash.c ${GIFLIB_DIR}/gifalloc.c ${GIFLIB_DIR}/openbsd-reallocarray.c)
+target_include_directories(gimbal_giflib SYSTEM PUBLIC ${GIFLIB_DIR})
+add_library(GIF::GIF ALIAS gimbal_giflib)
+add_library(gimbal_imagequant STATIC ${IMAGEQUANT_DIR}/libimagequant.c ${IMAGEQUANT_DIR}/blur.c
+  ${IMAGEQUANT_DIR}/kmeans.c ${IMAGEQUANT_DIR}/mediancut.c ${IMAGEQUANT_DIR}/mempool.c
+  ${IMAGEQUANT_DIR}/nearest.c ${IMAGEQUANT_DIR}/pam.c)
+target_include_directories(gimbal_imagequant SYSTEM PUBLIC ${IMAGEQUANT_DIR})
+add_library(PkgConfig::IMAGEQUANT ALIAS gimbal_imagequant)
+# Their C files are compiled one by one, as their own builds do.
+set_target_properties(gimbal_giflib gimbal_imagequant PROPERTIES UNITY_BUILD OFF)
+
 # ImGui's core and its GLFW and OpenGL3 backends, which know Emscripten's GLFW and WebGL2.
 add_library(gimbal_imgui STATIC
   ${IMGUI_SOURCE_DIR}/imgui.cpp

@@ -126,6 +126,13 @@ class Lab {
   virtual const char* playNoun() const = 0;         // the button's "play sweep": "sweep"
   virtual const char* playDescription() const = 0;  // what the help says it plays
 
+  // One cycle of what Space plays (the sweep there and back, the run from 0 to its end), as
+  // the states of its frames at `fps` frames a second: what the window records as an
+  // animated GIF (Ctrl+R). A lab that plays nothing gives the state alone.
+  virtual std::vector<AppState> playFrames(const AppState& state, double /*fps*/) const {
+    return {state};
+  }
+
   // Whether step() has work: the play, or an exercise.
   virtual bool running() const { return playing(); }
   // While true, the arrow keys and left-drags go to step() instead of nudging and orbiting.

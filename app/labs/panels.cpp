@@ -63,6 +63,12 @@ void drawControls(AppState& state, const Labs& labs, const PanelOptions& options
   button(result, "save", Command::SaveState, false);
   button(result, "load", Command::LoadState);
   button(result, "screenshot", Command::Screenshot);
+  if (options.recording) {
+    ImGui::ProgressBar(*options.recording, ImVec2(-1.0f, 0.0f), options.recordingText.c_str());
+    button(result, "cancel recording", Command::Record, false);
+  } else {
+    button(result, "record GIF", Command::Record);
+  }
   if (options.copyLink) button(result, "copy link", Command::CopyLink);
 }
 

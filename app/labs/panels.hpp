@@ -7,6 +7,8 @@
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "labs/registry.hpp"
@@ -35,6 +37,9 @@ struct PanelOptions {
   // returns whether it changed the state, and clears `open` when the user closes it.
   std::function<bool(bool& open)> lessons;
   bool* lessonsOpen = nullptr;
+  // A recording in progress: how far (0..1) and what it does now; the button cancels it.
+  std::optional<float> recording;
+  std::string recordingText;
 };
 
 struct PanelResult {

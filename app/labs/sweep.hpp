@@ -18,6 +18,11 @@ struct SweepKey {
 // it repeats).
 double sweepValue(const std::vector<SweepKey>& keys, double seconds);
 
+// One period of the sweep through `keys` applied to `field` of `state`, at `fps` frames a
+// second: the frames of Lab::playFrames.
+std::vector<AppState> sweepFrames(const AppState& state, const std::vector<SweepKey>& keys,
+                                  double& (*field)(AppState&), double fps);
+
 // The clock of a lab's sweep: it starts at 0 each time play begins.
 class SweepClock {
  public:

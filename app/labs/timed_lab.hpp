@@ -52,6 +52,18 @@ class TimedLab : public Lab {
     player_.step(s.time, s.duration, dt * playSpeed(state));
   }
   void stop() override { player_.stop(); }
+  // The run from 0 to its end, at the play's speed.
+  std::vector<AppState> playFrames(const AppState& state, double fps) const override {
+    const double end = state.section<Section>().duration;
+    const double dt = playSpeed(state) / fps;
+    std::vector<AppState> frames;
+    for (std::size_t i = 0;; ++i) {
+      AppState& frame = frames.emplace_back(state);
+      const double t = std::min(static_cast<double>(i) * dt, end);
+      frame.section<Section>().time = t;
+      if (t >= end) return frames;
+    }
+  }
 
  protected:
   // Simulated seconds per second of play; 1 plays at wall-clock speed.

@@ -19,10 +19,12 @@ add_library(gimbal_render STATIC
   renderer.cpp
   overlay.cpp
   label_layout.cpp
+  gif.cpp
   ${SHADER_OUT}/shaders.cpp)
 gimbal_room(gimbal_render render backends)
 target_include_directories(gimbal_render PRIVATE ${SHADER_OUT})
-target_link_libraries(gimbal_render PUBLIC gimbal_scene Eigen3::Eigen gimbal_imgui)
+target_link_libraries(gimbal_render PUBLIC gimbal_scene Eigen3::Eigen gimbal_imgui
+  PRIVATE GIF::GIF PkgConfig::IMAGEQUANT)
 
 if(EMSCRIPTEN)
   # The browser's one backend: Emscripten's GLFW on a WebGL2 canvas. ImGui's own backends
@@ -44,7 +46,7 @@ add_library(gimbal_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(gimbal_glad PUBLIC ${GLAD_DIR}/include)
 set_target_properties(gimbal_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The desktop backends (OSMesa, EGL, GLFW), PNG files, animated GIFs and the headless renderer.
+# The desktop backends (OSMesa, EGL, GLFW), PNG files and the headless renderer.
 target_sources(gimbal_render PRIVATE
   ${PROJECT_SOURCE_DIR}/app/backends/gl_context.cpp
   ${PROJECT_SOURCE_DIR}/app/backends/osmesa_context.cpp
@@ -52,7 +54,6 @@ target_sources(gimbal_render PRIVATE
   ${PROJECT_SOURCE_DIR}/app/backends/glfw_context.cpp
   imgui_impl_opengl3_glad.cpp
   image.cpp
-  gif.cpp
   headless_renderer.cpp)
 target_include_directories(gimbal_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
 # Each backend includes its system's GL headers, which must not come before glad's in another
@@ -67,4 +68,4 @@ set_source_files_properties(
 set_source_files_properties(imgui_impl_opengl3_glad.cpp PROPERTIES
   INCLUDE_DIRECTORIES /usr/include/imgui/backends)
 target_link_libraries(gimbal_render
-  PRIVATE gimbal_glad gimbal_files glfw PNG::PNG GIF::GIF PkgConfig::IMAGEQUANT ${CMAKE_DL_LIBS})
+  PRIVATE gimbal_glad gimbal_files glfw PNG::PNG ${CMAKE_DL_LIBS})

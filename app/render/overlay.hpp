@@ -56,6 +56,10 @@ class Overlay {
   // `panels` run, and discarded.
   void settle(int width, int height, const std::function<void()>& panels);
 
+  // Makes this overlay's ImGui context the current one, as its frames do: after another
+  // overlay's frame (a recording's), before the window's input reaches ImGui again.
+  void makeCurrent() const { ImGui::SetCurrentContext(context_); }
+
   // The large font of the overlay whose frame is running; for panel code, e.g.
   // ImGui::PushFont(Overlay::bigFont()). Null outside an overlay frame.
   static ImFont* bigFont();

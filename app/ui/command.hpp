@@ -39,6 +39,7 @@ enum class Command {
   SaveState,
   LoadState,
   Screenshot,
+  Record,
   CopyLink,
   Quit,
 };
@@ -79,6 +80,7 @@ inline constexpr Command kAllCommands[] = {
     Command::SaveState,
     Command::LoadState,
     Command::Screenshot,
+    Command::Record,
     Command::CopyLink,
     Command::Quit,
 };

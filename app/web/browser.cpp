@@ -72,7 +72,11 @@ std::string pageFragment() {
 bool coarsePointer() { return js_coarse_pointer() != 0; }
 
 void downloadText(const std::string& name, const std::string& text) {
-  js_download(name.c_str(), text.data(), static_cast<int>(text.size()), "application/json");
+  downloadBytes(name, text, "application/json");
+}
+
+void downloadBytes(const std::string& name, const std::string& bytes, const char* type) {
+  js_download(name.c_str(), bytes.data(), static_cast<int>(bytes.size()), type);
 }
 
 void downloadPng(const std::string& name, const render::Image& image) {

@@ -14,6 +14,8 @@ std::string pageFragment();
 bool coarsePointer();
 // Offers `text` as a download named `name`.
 void downloadText(const std::string& name, const std::string& text);
+// Offers `bytes` of the MIME type `type` as a download named `name`.
+void downloadBytes(const std::string& name, const std::string& bytes, const char* type);
 // Offers the image as a PNG download named `name` (the browser encodes it).
 void downloadPng(const std::string& name, const render::Image& image);
 // Puts the page's address with this fragment in the address bar and on the clipboard, and

@@ -36,4 +36,10 @@ std::string SessionFiles::saveScreenshot(const render::Image& image) const {
   return "downloaded the screenshot as " + name;
 }
 
+std::string SessionFiles::saveAnimation(const std::string& gif) const {
+  const std::string name = screenshotName(".gif");
+  web::downloadBytes(name, gif, "image/gif");
+  return "downloaded the animation as " + name;
+}
+
 }  // namespace gimbal::window

@@ -11,6 +11,7 @@ add_library(gimbal_window STATIC
   key_bindings.cpp
   layout.cpp
   loops.cpp
+  recording.cpp
   window_app.cpp)
 gimbal_room(gimbal_window window)
 target_link_libraries(gimbal_window

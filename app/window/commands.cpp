@@ -216,6 +216,9 @@ void WindowApp::perform(Command command, bool shift) {
     case Command::Screenshot:
       screenshotRequested_ = true;
       break;
+    case Command::Record:
+      toggleRecording();
+      break;
     case Command::CopyLink:
       copyLink();
       break;

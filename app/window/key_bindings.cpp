@@ -52,6 +52,7 @@ const std::vector<KeyBinding>& keyBindings() {
       {GLFW_KEY_S, true, "Ctrl+S", Command::SaveState, false},
       {GLFW_KEY_O, true, "Ctrl+O", Command::LoadState, false},
       {GLFW_KEY_F12, false, "F12", Command::Screenshot, false},
+      {GLFW_KEY_R, true, "Ctrl+R", Command::Record, false},
       {GLFW_KEY_L, true, "Ctrl+L", Command::CopyLink, false},
       {GLFW_KEY_Q, true, "Ctrl+Q", Command::Quit, false},
   };
@@ -168,6 +169,8 @@ std::string describe(Command command, const labs::Lab& lab) {
       return "load the state file";
     case Command::Screenshot:
       return "save a screenshot PNG";
+    case Command::Record:
+      return "record what Space plays, one cycle, as an animated GIF (again: cancel)";
     case Command::CopyLink:
       return "copy this scene: its state's JSON to the clipboard; in the browser, a link";
     case Command::Quit:

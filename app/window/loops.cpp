@@ -66,6 +66,7 @@ void WindowApp::tick() {
     screenshotRequested_ = false;
     status(files_.saveScreenshot(framebuffer_->read()));
   }
+  if (recording_) recordFrames();
   if (pendingFrames_ > 0) --pendingFrames_;
 }
 

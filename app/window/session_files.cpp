@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "files/atomic_file.hpp"
 #include "labs/state_file.hpp"
 #include "render/image.hpp"
 
@@ -41,16 +42,30 @@ std::optional<AppState> SessionFiles::loadState(const AppState& current,
   }
 }
 
-std::string SessionFiles::saveScreenshot(const render::Image& image) const {
-  if (image.width == 0) return "could not save the screenshot: nothing drawn yet";
-  const std::string name = screenshotName();
+std::string SessionFiles::freshPath(const char* extension) const {
+  const std::string name = screenshotName(extension);
   const std::filesystem::path dir = screenshotDir_.empty() ? std::filesystem::current_path()
                                                            : std::filesystem::path(screenshotDir_);
   std::filesystem::path path = dir / name;
   for (int i = 2; std::filesystem::exists(path); ++i) {  // two in one second
-    path = dir / (name.substr(0, name.size() - 4) + "-" + std::to_string(i) + ".png");
+    path = dir / (name.substr(0, name.size() - 4) + "-" + std::to_string(i) + extension);
   }
-  const std::string absolute = std::filesystem::absolute(path).string();
+  return std::filesystem::absolute(path).string();
+}
+
+std::string SessionFiles::saveAnimation(const std::string& gif) const {
+  const std::string path = freshPath(".gif");
+  try {
+    writeFileAtomically(path, gif);
+  } catch (const FileError& e) {
+    return std::string("could not save the animation: ") + e.what();
+  }
+  return "saved the animation to " + path;
+}
+
+std::string SessionFiles::saveScreenshot(const render::Image& image) const {
+  if (image.width == 0) return "could not save the screenshot: nothing drawn yet";
+  const std::string absolute = freshPath(".png");
   std::string error;
   if (!render::writePng(image, absolute, error)) return "could not save the screenshot: " + error;
   return "saved the screenshot to " + absolute;

@@ -18,12 +18,12 @@ namespace gimbal::window {
 inline constexpr const char* kNoStateFile =
     "no state file: XDG_CONFIG_HOME and HOME are both unset; start with --state FILE";
 
-// A screenshot's name for now: gimbal-lab-YYYYMMDD-HHMMSS.png.
-inline std::string screenshotName() {
+// A screenshot's or an animation's name for now: gimbal-lab-YYYYMMDD-HHMMSS.png (or .gif).
+inline std::string screenshotName(const char* extension = ".png") {
   char name[64];
   const std::time_t now = std::time(nullptr);
-  std::strftime(name, sizeof name, "gimbal-lab-%Y%m%d-%H%M%S.png", std::localtime(&now));
-  return name;
+  std::strftime(name, sizeof name, "gimbal-lab-%Y%m%d-%H%M%S", std::localtime(&now));
+  return name + std::string(extension);
 }
 
 class SessionFiles {
@@ -41,10 +41,16 @@ class SessionFiles {
   // Saves the image as gimbal-lab-YYYYMMDD-HHMMSS.png, with -2, -3, ... for more in the
   // same second, in the screenshot directory (the current one by default).
   std::string saveScreenshot(const render::Image& image) const;
+  // Saves an animated GIF's bytes as gimbal-lab-YYYYMMDD-HHMMSS.gif beside the screenshots
+  // (in the browser: a download).
+  std::string saveAnimation(const std::string& gif) const;
 
   const std::string& statePath() const { return statePath_; }
 
  private:
+  // A new file's path in the screenshot directory, named for now (screenshotName).
+  std::string freshPath(const char* extension) const;
+
   std::string statePath_;
   std::string screenshotDir_;
 };

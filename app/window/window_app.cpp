@@ -197,6 +197,8 @@ bool WindowApp::drawPanels(const labs::LabView& view) {
   panelOptions.copyLink = host_.hasCopyLinkButton();
   panelOptions.lessonsOpen = &showLessons_;
   panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, style, open); };
+  panelOptions.recording = recordingProgress();
+  panelOptions.recordingText = recordingText();
   const labs::PanelResult result =
       labs::drawSidebar(frame_, state_, labs_, view, style.bigFont, panelOptions);
   for (ui::Command command : result.commands) perform(command);

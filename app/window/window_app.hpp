@@ -30,6 +30,7 @@ class WindowApp {
  public:
   // `host` outlives the app.
   WindowApp(const WindowOptions& options, Host& host);
+  ~WindowApp();
   // Sets up the window and GL, then runs the host's loop; the exit status.
   int run();
 
@@ -114,6 +115,14 @@ class WindowApp {
   // input.cpp
   std::optional<labs::Ray> dragRay();
 
+  // recording.cpp: one cycle of the play as an animated GIF.
+  struct Recording;
+  void toggleRecording();
+  // Records the next frames, for about a tenth of a second; saves the GIF after the last.
+  void recordFrames();
+  std::optional<float> recordingProgress() const;
+  std::string recordingText() const;
+
   // frame_modes.cpp
   int runFramesMode();
   int runBenchMode();
@@ -134,6 +143,7 @@ class WindowApp {
   std::unique_ptr<render::Overlay> overlay_;
   std::unique_ptr<render::Framebuffer> framebuffer_;        // still frames; F12 saves it
   std::unique_ptr<render::Framebuffer> movingFramebuffer_;  // kMovingSamples
+  std::unique_ptr<Recording> recording_;                    // while one is made
 
   float fontScale_ = 1.0f;
   bool highContrast_ = false;

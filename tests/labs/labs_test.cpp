@@ -7,6 +7,7 @@
 
 #include "bare_imgui.hpp"
 #include "core/euler.hpp"
+#include "labs/control/control_state.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_lab.hpp"
 #include "labs/gunner/gunner_state.hpp"
@@ -14,6 +15,7 @@
 #include "labs/panels.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "state/presets.hpp"
 
 namespace gimbal::labs {
 namespace {
@@ -153,6 +155,36 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
   }
   EXPECT_EQ(locked, 4);  // β = 90°, the singular matrix, β = −90°, the traps between tools
   EXPECT_EQ(aiming, 1);  // try-to-aim sets a pass up; the others take it away
+}
+
+}  // namespace
+}  // namespace gimbal::labs
+
+namespace gimbal::labs {
+namespace {
+
+// What the window records (Ctrl+R): one cycle of each lab's play as the states of its frames.
+TEST(PlayFrames, OneCycleOfEachLabsPlayAtTheFramesRate) {
+  Labs labs;
+  AppState gunner = stateFromJson(presetJson("gunner-25"), AppState{});
+  const std::vector<AppState> sweep = labs.of("gunner").playFrames(gunner, 25);
+  ASSERT_EQ(sweep.size(), 200u);  // 0° → 90°, 1 s at the zenith, → 0°, 1 s: 8 s
+  EXPECT_EQ(sweep[0].section<GunnerState>().elevationDeg, 0.0);
+  EXPECT_EQ(sweep[75].section<GunnerState>().elevationDeg, 90.0);
+  EXPECT_NEAR(sweep[50].section<GunnerState>().elevationDeg, 60.0, 1e-9);
+  EXPECT_EQ(sweep[0].section<GunnerState>().azimuthDeg, 135.0);  // the rest as it was
+  const AppState gimbal = stateFromJson(presetJson("gimbal-zyx"), AppState{});
+  const std::vector<AppState> locks = labs.of("gimbal").playFrames(gimbal, 10);
+  ASSERT_EQ(locks.size(), 140u);  // through +90° and −90°: 14 s
+  EXPECT_EQ(locks[30].section<GimbalState>().betaDeg, 90.0);
+  EXPECT_EQ(locks[100].section<GimbalState>().betaDeg, -90.0);
+  // A run from 0 to its end, the end included.
+  const AppState control = stateFromJson(presetJson("control-unwinding"), AppState{});
+  const std::vector<AppState> run = labs.of("control").playFrames(control, 10);
+  ASSERT_EQ(run.size(), 301u);
+  EXPECT_EQ(run.front().section<ControlState>().time, 0.0);
+  EXPECT_EQ(run.back().section<ControlState>().time, 30.0);
+  for (const AppState& s : run) EXPECT_NO_THROW(validateState(s));
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ add_dependencies(snapshot_tests gimbal-lab)
 
 # Animated GIFs, decoded by giflib here and by PIL (gif_peer.py, Debian's python3-pil).
 gimbal_gtest(gif_tests gl SOURCES gif_test.cpp
-  LIBS gimbal_render gimbal_test_support GIF::GIF nlohmann_json::nlohmann_json)
+  LIBS gimbal_render gimbal_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(gif_tests PRIVATE
   GIMBAL_LAB_EXE="$<TARGET_FILE:gimbal-lab>"
   GIF_PEER="${CMAKE_CURRENT_SOURCE_DIR}/gif_peer.py")

@@ -9,7 +9,7 @@ import path from "node:path";
 const TIMEOUT_MS = 10000;
 
 // Starts catching the downloads of `browser`'s default context (where browser.newPage()
-// opens). Returns {next(), close()}: next() resolves to the next download that begins after
+// opens). Returns {next(), close()}: next(timeoutMs) resolves to the next download that begins after
 // the call, once it is complete, as {name, bytes} (the name the page gave it, its contents);
 // close() puts the browser's own behaviour back and removes the folder.
 export async function catchDownloads(browser) {
@@ -40,11 +40,11 @@ export async function catchDownloads(browser) {
   await session.send("Browser.setDownloadBehavior",
                      {behavior: "allowAndName", downloadPath: folder, eventsEnabled: true});
   return {
-    next() {
+    next(timeoutMs = TIMEOUT_MS) {
       if (waiting) throw new Error("catchDownloads: one download at a time");
       return new Promise((resolve, reject) => {
         const timer = setTimeout(() => finish("reject", new Error(
-            `no download within ${TIMEOUT_MS / 1000} s`)), TIMEOUT_MS);
+            `no download within ${timeoutMs / 1000} s`)), timeoutMs);
         waiting = {resolve, reject, timer};
       });
     },

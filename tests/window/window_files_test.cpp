@@ -1,5 +1,7 @@
 // The window's files: the state saved and loaded back, bad and hostile state files that
-// leave the state, bad layout files, a new state file, and no home to save in.
+// leave the state, bad layout files, a new state file, no home to save in, and the recording
+// of the play as an animated GIF.
+#include "gif_decode.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/state_file.hpp"
 #include "window_fixture.hpp"
@@ -12,6 +14,37 @@ using namespace test;
 
 // The files tests, run on an X server of their own (CMakeLists.txt).
 class WindowX11Files : public WindowX11 {};
+
+// Ctrl+R records one cycle of the gunner's sweep (elevation 0° → 90°, held 1 s, → 0°, held
+// 1 s: 8 s at 25 frames a second) beside the screenshots; its frames are what snapshot draws
+// of those states, within the GIF's palette.
+TEST_F(WindowX11Files, RecordSavesTheSweepsCycleAsAGifOfSnapshots) {
+  test::writeText(path("state.json"), gunnerState(40));
+  auto app = launch({"--state", path("state.json"), "--width", "640", "--height", "360",
+                     "--screenshot-dir", dir_.string()});
+  key("ctrl+r");
+  waitForLine(*app, "recording 200 frames at 640x360, 25 a second");
+  const std::string saved = waitForLine(*app, "saved the animation to ", 120);
+  const std::string gif = saved.substr(saved.find(" to ") + 4);
+  quit(*app);
+  EXPECT_EQ(fs::path(gif).parent_path(), dir_);
+  const DecodedGif d = decodeGif(gif);
+  EXPECT_EQ(d.width, 640);
+  EXPECT_EQ(d.height, 360);
+  EXPECT_TRUE(d.loops);
+  ASSERT_EQ(d.frames.size(), 200u);
+  EXPECT_EQ(d.delays, std::vector<int>(200, 4));
+  // Frame 0 is elevation 0°, frame 75 (3 s) the zenith.
+  for (const auto& [frame, elevation] : {std::pair{0, 0.0}, std::pair{75, 90.0}}) {
+    test::writeText(path("frame.json"), gunnerState(elevation));
+    const std::vector<std::string> args{"snapshot", "--state", path("frame.json"),
+                                        "--width",  "640",     "--height",
+                                        "360",      "-o",      path("frame.png")};
+    std::string output;
+    ASSERT_EQ(test::run(GIMBAL_LAB_EXE, args, &output), 0) << output;
+    EXPECT_GE(psnr(d.frames[frame], test::loadPng(path("frame.png"))), 32.0) << "frame " << frame;
+  }
+}
 
 TEST_F(WindowX11Files, StateSavedByTheWindowLoadsBackTheSame) {
   const std::string original = R"({

@@ -138,15 +138,27 @@ std::vector<LabKey> GimbalLab::keys() {
   };
 }
 
-void GimbalLab::step(AppState& state, double dt, const StepInput&) {
-  if (!sweep_.playing()) return;
+namespace {
+
+// Space's sweep of β through both locks, held 1 s at each: ±90° for Tait–Bryan, 0°/180° for
+// proper Euler.
+const std::vector<SweepKey>& betaSweep(const AppState& state) {
   static const std::vector<SweepKey> taitBryan = {{0, 0},    {3, 90},   {4, 90}, {7, 0},
                                                   {10, -90}, {11, -90}, {14, 0}};
   static const std::vector<SweepKey> proper = {{0, 90}, {3, 180}, {4, 180}, {7, 90},
                                                {10, 0}, {11, 0},  {14, 90}};
-  state.section<GimbalState>().betaDeg =
-      sweepValue(state.section<GimbalState>().sequence.isProperEuler() ? proper : taitBryan,
-                 sweep_.advance(dt));
+  return state.section<GimbalState>().sequence.isProperEuler() ? proper : taitBryan;
+}
+
+}  // namespace
+
+std::vector<AppState> GimbalLab::playFrames(const AppState& state, double fps) const {
+  return sweepFrames(state, betaSweep(state), parameters()[1].field, fps);
+}
+
+void GimbalLab::step(AppState& state, double dt, const StepInput&) {
+  if (!sweep_.playing()) return;
+  state.section<GimbalState>().betaDeg = sweepValue(betaSweep(state), sweep_.advance(dt));
 }
 
 }  // namespace gimbal::labs::gimbal_lab

@@ -55,6 +55,7 @@ class GimbalLab : public Lab {
   const char* playDescription() const override {
     return "the sweep, β through ±90° (0°/180° for proper Euler), pausing 1 s at each lock";
   }
+  std::vector<AppState> playFrames(const AppState& state, double fps) const override;
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override { sweep_.setPlaying(false); }
 

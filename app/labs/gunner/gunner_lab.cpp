@@ -19,6 +19,9 @@ namespace {
 
 using namespace json_fields;
 
+// Space's sweep: elevation 0° → 90°, held 1 s at the zenith, → 0°, held 1 s.
+const std::vector<SweepKey> kElevationSweep = {{0, 0}, {3, 90}, {4, 90}, {7, 0}, {8, 0}};
+
 class GunnerView : public LabView {
  public:
   GunnerView(const GunnerState& state, Readouts hidden, std::optional<AimFeedback> feedback)
@@ -179,12 +182,13 @@ std::vector<LabKey> GunnerLab::keys() {
   };
 }
 
+std::vector<AppState> GunnerLab::playFrames(const AppState& state, double fps) const {
+  return sweepFrames(state, kElevationSweep, parameters()[1].field, fps);
+}
+
 void GunnerLab::step(AppState& state, double dt, const StepInput& input) {
   GunnerState& s = state.section<GunnerState>();
-  if (sweep_.playing()) {
-    static const std::vector<SweepKey> keys = {{0, 0}, {3, 90}, {4, 90}, {7, 0}, {8, 0}};
-    s.elevationDeg = sweepValue(keys, sweep_.advance(dt));
-  }
+  if (sweep_.playing()) s.elevationDeg = sweepValue(kElevationSweep, sweep_.advance(dt));
   if (sliding_) {
     slideSeconds_ += dt;
     const AimSolution target =

@@ -40,6 +40,7 @@ class GunnerLab : public Lab {
 
   bool running() const override { return playing() || sliding_; }
   bool capturesInput() const override { return exercise.running(); }
+  std::vector<AppState> playFrames(const AppState& state, double fps) const override;
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override;
 

@@ -2,6 +2,7 @@
 // as gimbal-lab-state.json, Ctrl+O opens the page's file picker (#statefile) and loads the
 // file chosen (a bad one changes nothing and says why), F12 downloads the app's framebuffer
 // as a PNG. The app reports each in gimbalLab.status.
+import {execFileSync} from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -29,6 +30,7 @@ export default async function files({browser, siteUrl, goldens, out, check, log}
     const saved = await save();
     if (saved) await load(saved);
     await screenshot();
+    await record();
   } finally {
     fs.rmSync(folder, {recursive: true, force: true});
     await downloads.close();
@@ -124,5 +126,35 @@ export default async function files({browser, siteUrl, goldens, out, check, log}
     check(verdict.pass, () => `the F12 screenshot does not match the gunner-80 golden: ` +
                               `${verdict.summary}; ` +
                               writeEvidence(out, "files-f12", image, verdict.result.diff));
+  }
+
+  // Ctrl+R on a one-second rates run: the run from 0 to its end at 25 frames a second, 26
+  // frames at the canvas's size, downloaded as one looping GIF (read back by PIL).
+  async function record() {
+    const state = {scene: "rates", rates: {duration: 1, time: 0}};
+    const fragment = "state=" + Buffer.from(JSON.stringify(state)).toString("base64url");
+    const page = await openScene(browser, siteUrl, fragment);
+    await focusCanvas(page);
+    const download = downloads.next(120000);
+    await pressAndSettle(page, "r", "Control");
+    const {name, bytes} = await download;
+    await settle(page);
+    const said = await status(page);
+    const canvas = await page.$eval("#canvas", (c) => ({width: c.width, height: c.height}));
+    check(page.problems.length === 0, `record: ${page.problems.join("; ")}`);
+    await page.close();
+    log(`Ctrl+R: ${name}, ${bytes.length} bytes; "${said}"`);
+    check(/^gimbal-lab-\d{8}-\d{6}\.gif$/.test(name),
+          `Ctrl+R downloaded ${name}, not gimbal-lab-YYYYMMDD-HHMMSS.gif`);
+    check(said === `downloaded the animation as ${name}`, `after Ctrl+R gimbalLab.status is "${said}"`);
+    const file = path.join(folder, "recorded.gif");
+    fs.writeFileSync(file, bytes);
+    const read = "from PIL import Image; import json, sys; im = Image.open(sys.argv[1]); " +
+                 "print(json.dumps([im.n_frames, im.width, im.height, im.info.get('loop')]))";
+    const [frames, width, height, loop] =
+        JSON.parse(execFileSync("/usr/bin/python3", ["-c", read, file]).toString());
+    check(frames === 26 && width === canvas.width && height === canvas.height && loop === 0,
+          `the recorded GIF has ${frames} frames of ${width}×${height} (loop ${loop}); ` +
+          `expected 26 of ${canvas.width}×${canvas.height}, looping`);
   }
 }
