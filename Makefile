@@ -11,12 +11,12 @@ JOBS ?= $(shell nproc)
 # python3-scipy, nodejs and npm are the peers of tests/peers (the conventions Rosetta stone
 # checked by scipy and three.js); three.js itself is npm's, pinned in tests/peers/three.
 # emscripten builds the browser's page (make web) and chromium runs its tests (tests/web,
-# driven by puppeteer-core from npm, pinned there). libgif-dev and libimagequant-dev write
+# driven by puppeteer-core from npm, pinned there); python3-fonttools subsets the page's font. libgif-dev and libimagequant-dev write
 # animated GIFs (snapshot -o NAME.gif); python3-pil decodes them in tests/snapshot as a peer.
 PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
   libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev libgif-dev libimagequant-dev python3-glad fonts-dejavu-core \
   nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
-  ninja-build clang-14 libclang-rt-14-dev python3-scipy python3-pil emscripten chromium
+  ninja-build clang-14 libclang-rt-14-dev python3-scipy python3-pil python3-fonttools emscripten chromium
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)
@@ -73,7 +73,7 @@ web: debian-deps
 	  -DCMAKE_BUILD_TYPE=Release -DIMGUI_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)/imgui-1.86 \
 	  -DENCODER_SOURCE_DIR=$(CURDIR)/$(WEB_DIR)
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR) -j$(JOBS)
-	@echo "make web: the page is in $(WEB_DIR)/site/; make web-serve serves it"
+	@echo "make web: the site is in $(WEB_DIR)/site/ (make web-serve serves it); the one-file page is $(WEB_DIR)/gimbal-lab.html"
 
 web-serve: web
 	@echo "make web-serve: open http://127.0.0.1:$(WEB_PORT)/ (Ctrl+C stops)"

@@ -91,5 +91,6 @@ target_link_libraries(gimbal_cli
           gimbal_text gimbal_window nlohmann_json::nlohmann_json)
 add_executable(gimbal-lab main.cpp)
 target_link_libraries(gimbal-lab PRIVATE gimbal_cli gimbal_text)
+target_compile_definitions(gimbal-lab PRIVATE GIMBAL_LAB_VERSION="${PROJECT_VERSION}")
 # The executable lands at build/gimbal-lab, where the Makefile and README say it is.
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -18,11 +18,16 @@
 
 namespace {
 
+// The flags of gimbal-lab itself, not of the window that other leading options go to.
+bool topLevelFlag(const std::string& arg) {
+  return arg == "-h" || arg == "--help" || arg == "--version";
+}
+
 // Whether the command draws frames: `snapshot`, `window`, or the window by default.
 bool drawsFrames(int argc, char** argv) {
   if (argc < 2) return true;
   const std::string first = argv[1];
-  if (first == "-h" || first == "--help") return false;
+  if (topLevelFlag(first)) return false;
   return first[0] == '-' || first == "snapshot" || first == "window";
 }
 
@@ -51,6 +56,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Gimbal Lab: rotations, Euler angles, quaternions and gimbal lock, for teaching."};
   app.name("gimbal-lab");
   app.require_subcommand(0, 1);  // none: the window
+  app.set_version_flag("--version", "gimbal-lab " GIMBAL_LAB_VERSION);
   app.footer(
       "Run 'gimbal-lab COMMAND --help' for a command's options.\n"
       "Conventions: active R (v_world = R v_body) unless --passive; quaternions scalar last\n"
@@ -72,8 +78,7 @@ int main(int argc, char** argv) {
   // Options without a command are the window's: `gimbal-lab --preset gunner-80`.
   std::vector<char*> args(argv, argv + argc);
   static char windowCommand[] = "window";
-  if (argc > 1 && argv[1][0] == '-' && std::string(argv[1]) != "-h" &&
-      std::string(argv[1]) != "--help") {
+  if (argc > 1 && argv[1][0] == '-' && !topLevelFlag(argv[1])) {
     args.insert(args.begin() + 1, windowCommand);
   }
   // Every message is one line, whatever the arguments or files it quotes.

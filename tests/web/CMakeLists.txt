@@ -5,7 +5,7 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 find_program(CHROMIUM_EXECUTABLE chromium REQUIRED)
 set(GIMBAL_WEB_SITE ${PROJECT_SOURCE_DIR}/build-web/site CACHE PATH "The page `make web` builds")
 set(WEB_TEST_OUT ${PROJECT_BINARY_DIR}/web-test-out)  # actual and diff images of failures
-foreach(group timing goldens input link corrupt files lessons touch dpr nowebgl)
+foreach(group timing goldens input link corrupt files lessons singlefile touch dpr nowebgl)
   add_test(NAME web.${group}
            COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.mjs --site ${GIMBAL_WEB_SITE}
                    --goldens ${PROJECT_SOURCE_DIR}/screenshots --out ${WEB_TEST_OUT} --only ${group})

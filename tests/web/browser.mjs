@@ -171,10 +171,10 @@ export async function pressAndSettle(page, key, modifier) {
   await settle(page);
 }
 
-// A page opened at `fragment` ("preset=gunner-80"), drawn, idle and without the hint:
-// what `gimbal-lab snapshot` draws.
-export async function openScene(browser, siteUrl, fragment) {
-  const page = await openPage(browser, `${siteUrl}index.html#${fragment}`);
+// A page of the site (index.html, or `file`) opened at `fragment` ("preset=gunner-80"),
+// drawn, idle and without the hint: what `gimbal-lab snapshot` draws.
+export async function openScene(browser, siteUrl, fragment, file = "index.html") {
+  const page = await openPage(browser, `${siteUrl}${file}#${fragment}`);
   await dismissHint(page);  // which settles first
   return page;
 }
