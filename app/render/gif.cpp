@@ -93,9 +93,9 @@ GifEncoder::GifEncoder() : quantizer_(std::make_unique<Quantizer>()) {
   // 255 colours: the last index is the transparent one, for the pixels a frame leaves as
   // they were, whose long runs the LZW coder packs into little.
   liq_set_max_colors(quantizer_->attr, kUnchanged);
-  // The fastest palette search: on a 90-frame 640×360 gunner sweep it takes the GIF from
-  // 1.4 to 1.0 times the PNG frames' time, and its worst frame from 43.0 to 41.9 dB PSNR
-  // (README, Animations).
+  // The fastest palette search: on a 90-frame 640×360 gunner sweep with its panels it takes
+  // the GIF from 1.4 to 1.0 times the PNG frames' time, and its worst frame from 43.0 to
+  // 41.9 dB PSNR (README, Animations).
   liq_set_speed(quantizer_->attr, 10);
   quantizer_->histogram = liq_histogram_create(quantizer_->attr);
   if (!quantizer_->histogram) throw GifError("GIF encoding failed: libimagequant has no memory");
