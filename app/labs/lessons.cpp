@@ -147,9 +147,12 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   }
   const Entry& entry = steps_[static_cast<std::size_t>(step_)];
   const LessonStepSource& s = entry.step;
-  ImGui::TextDisabled("%s, step %d of %d", s.chapter.c_str(), step_ + 1, stepCount());
+  // A teacher's chapter and title can be long: both wrap at the sidebar's edge.
+  ui::wrapped(ui::kDim, "%s, step %d of %d", s.chapter.c_str(), step_ + 1, stepCount());
   if (style.bigFont) ImGui::PushFont(style.bigFont);
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(s.title.c_str());
+  ImGui::PopTextWrapPos();
   if (style.bigFont) ImGui::PopFont();
   ui::wrapped(ui::kQuestion, "%s", prose(s.question.prose, state).c_str());
   const bool ownLab = entry.lab == &labs_.of(state.lab);
