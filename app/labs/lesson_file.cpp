@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -301,43 +302,72 @@ void setUpStep(const LessonStepSource& step, Labs& labs, AppState& state) {
   state = std::move(s);
 }
 
-ReadoutValue readoutValue(const LessonStepSource& step, const ReadoutRef& ref, const Lab& lab,
-                          const AppState& live, const Labs& labs) {
-  const std::vector<Readout> readouts = lab.readouts();
-  const Readout* r = findReadout(readouts, ref.readout);
-  if (!r) {
-    throw std::invalid_argument("the " + std::string(lab.name()) + " lab has no readout \"" +
-                                ref.readout + "\" (its readouts: " + namesOf(readouts) + ")");
+namespace {
+
+// The values of one step's readouts in one live state, for one render: the lab's readouts
+// built once, each named state applied once, however many placeholders name them.
+class StepValues {
+ public:
+  StepValues(const LessonStepSource& step, const Lab& lab, const AppState& live, const Labs& labs)
+      : step_(step), lab_(lab), live_(live), labs_(labs), readouts_(lab.readouts()) {}
+
+  // The readout `ref`; throws std::invalid_argument naming what is unknown.
+  ReadoutValue value(const ReadoutRef& ref) {
+    const Readout* r = findReadout(readouts_, ref.readout);
+    if (!r) {
+      throw std::invalid_argument("the " + std::string(lab_.name()) + " lab has no readout \"" +
+                                  ref.readout + "\" (its readouts: " + namesOf(readouts_) + ")");
+    }
+    return r->value(ref.state.empty() ? live_ : namedState(ref.state));
   }
-  if (ref.state.empty()) return r->value(live);
-  const auto at = std::find_if(step.at.begin(), step.at.end(),
-                               [&](const NamedState& n) { return n.name == ref.state; });
-  if (at == step.at.end()) {
-    throw std::invalid_argument("the step has no state \"" + ref.state + "\" ([step.at." +
-                                ref.state + "])");
+
+  // The prose with every placeholder's value; throws std::invalid_argument as value() does,
+  // or for a format that does not fit its value.
+  std::string render(const Prose& prose) {
+    return renderProse(prose, [this](const Placeholder& p) {
+      const ReadoutValue v = value(p.ref);
+      try {
+        return formatReadout(v, p.format);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("\"" + p.ref.readout + "\" " + e.what());
+      }
+    });
   }
-  return r->value(stateFromJson(at->json, live, labs));
-}
+
+ private:
+  const AppState& namedState(const std::string& name) {
+    if (const auto found = named_.find(name); found != named_.end()) return found->second;
+    const auto at = std::find_if(step_.at.begin(), step_.at.end(),
+                                 [&](const NamedState& n) { return n.name == name; });
+    if (at == step_.at.end()) {
+      throw std::invalid_argument("the step has no state \"" + name + "\" ([step.at." + name +
+                                  "])");
+    }
+    return named_.emplace(name, stateFromJson(at->json, live_, labs_)).first->second;
+  }
+
+  const LessonStepSource& step_;
+  const Lab& lab_;
+  const AppState& live_;
+  const Labs& labs_;
+  const std::vector<Readout> readouts_;
+  std::map<std::string, AppState> named_;
+};
+
+}  // namespace
 
 std::string renderStepProse(const LessonStepSource& step, const Prose& prose, const Lab& lab,
                             const AppState& live, const Labs& labs) {
-  return renderProse(prose, [&](const Placeholder& p) {
-    const ReadoutValue value = readoutValue(step, p.ref, lab, live, labs);
-    try {
-      return formatReadout(value, p.format);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("\"" + p.ref.readout + "\" " + e.what());
-    }
-  });
+  return StepValues(step, lab, live, labs).render(prose);
 }
 
 std::vector<AnswerText> renderAnswer(const LessonStepSource& step, const Lab& lab,
                                      const AppState& live, const Labs& labs) {
+  StepValues values(step, lab, live, labs);
   std::vector<AnswerText> shown;
   for (const AnswerParagraph& p : step.answer) {
-    if (p.when.empty() ||
-        conditionHolds(p.condition, readoutValue(step, p.condition.ref, lab, live, labs))) {
-      shown.push_back({renderStepProse(step, p.prose.prose, lab, live, labs), p.warning});
+    if (p.when.empty() || conditionHolds(p.condition, values.value(p.condition.ref))) {
+      shown.push_back({values.render(p.prose.prose), p.warning});
     }
   }
   return shown;
@@ -402,6 +432,7 @@ std::vector<std::string> checkLessons(const LessonChapter& chapter, Labs& labs) 
                                          "be concealed");
       }
     }
+    StepValues values(step, *lab, state, labs);
     const auto checkProse = [&](const ProseSource& p, const char* what, bool beforeReveal) {
       for (const Placeholder& placeholder : p.prose.placeholders) {
         if (beforeReveal && std::find(step.conceal.begin(), step.conceal.end(),
@@ -411,8 +442,7 @@ std::vector<std::string> checkLessons(const LessonChapter& chapter, Labs& labs) 
                          "\", which the step conceals until the answer is revealed");
         }
         try {
-          const ReadoutValue value = readoutValue(step, placeholder.ref, *lab, state, labs);
-          formatReadout(value, placeholder.format);
+          formatReadout(values.value(placeholder.ref), placeholder.format);
         } catch (const std::invalid_argument& e) {
           errors.add(lineAt(p, placeholder.offset), std::string(what) + ": " + e.what());
         }
@@ -424,7 +454,7 @@ std::vector<std::string> checkLessons(const LessonChapter& chapter, Labs& labs) 
       checkProse(p.prose, "the answer", false);
       if (p.when.empty()) continue;
       try {
-        const ReadoutValue value = readoutValue(step, p.condition.ref, *lab, state, labs);
+        const ReadoutValue value = values.value(p.condition.ref);
         if (!p.condition.op.empty() && !std::holds_alternative<double>(value)) {
           errors.add(p.prose.line, "when: \"" + p.condition.ref.readout +
                                        "\" is not a number, so it has no " + p.condition.op);

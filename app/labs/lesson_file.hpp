@@ -90,12 +90,9 @@ LessonChapter readLessonText(const std::string& text, const std::string& file, L
 // keys, the lab's own camera; then its activity. Throws StateError.
 void setUpStep(const LessonStepSource& step, Labs& labs, AppState& state);
 
-// The step's readout `ref` in `live` (or in its named state on top of `live`); throws
-// std::invalid_argument naming what is unknown.
-ReadoutValue readoutValue(const LessonStepSource& step, const ReadoutRef& ref, const Lab& lab,
-                          const AppState& live, const Labs& labs);
-// The prose with every placeholder's value; throws std::invalid_argument as readoutValue
-// does, or for a format that does not fit its value.
+// The prose with every placeholder's value: a readout in `live`, or in one of the step's
+// named states on top of `live`. Throws std::invalid_argument naming an unknown readout or
+// state, or for a format that does not fit its value.
 std::string renderStepProse(const LessonStepSource& step, const Prose& prose, const Lab& lab,
                             const AppState& live, const Labs& labs);
 // The answer as it reads in `live`: the paragraphs whose conditions hold, rendered.
