@@ -5,43 +5,75 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
-# Debian 12 packages (docs/platform.md, Debian packages). xauth is only a Recommends of xvfb, but xvfb-run needs it.
-# ninja-build runs every build. clang-14 and libclang-rt-14-dev (libFuzzer and clang's
-# sanitizer runtimes) are for the one sanitized build of `make sanitize` and `make fuzz`.
-# python3-scipy, nodejs and npm are the peers of tests/peers (the conventions Rosetta stone
-# checked by scipy and three.js); three.js itself is npm's, pinned in tests/peers/three.
-# emscripten builds the browser's page (make web) and chromium runs its tests (tests/web,
-# driven by puppeteer-core from npm, pinned there); python3-fonttools subsets the page's font. libgif-dev and libimagequant-dev write
-# animated GIFs (snapshot -o NAME.gif); python3-pil decodes them in tests/snapshot as a peer.
-PACKAGES := build-essential cmake pkg-config libeigen3-dev libimgui-dev libstb-dev \
-  libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev libgif-dev libimagequant-dev python3-glad fonts-dejavu-core \
-  nlohmann-json3-dev libtomlplusplus-dev libcli11-dev libgtest-dev libbenchmark-dev xvfb xauth xdotool libx11-dev \
-  ninja-build clang-14 libclang-rt-14-dev python3-scipy python3-pil python3-fonttools emscripten chromium
+# Debian 12 packages (docs/platform.md, Debian packages), by what needs them, so that each
+# command installs only its own: `make run` the window's build and run (RUN_PACKAGES);
+# `make web` adds Emscripten and fonttools (which cuts the page's font); `make package` the
+# man page's and icons' tools; `make test` (make deps) all of these and the tests' own;
+# `make sanitize` and `make fuzz` clang-14 and its sanitizer and libFuzzer runtimes too.
+RUN_PACKAGES := build-essential cmake ninja-build pkg-config libeigen3-dev libimgui-dev libstb-dev \
+  libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev libgif-dev libimagequant-dev \
+  python3-glad fonts-dejavu-core nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
+WEB_PACKAGES := $(RUN_PACKAGES) emscripten python3-fonttools
+PACKAGE_PACKAGES := $(RUN_PACKAGES) help2man librsvg2-bin
+# The tests': GoogleTest and Google Benchmark; Xvfb, xauth (only a Recommends of xvfb, but
+# xvfb-run needs it), xdotool and libx11-dev for the window under X; python3-scipy, nodejs
+# and npm for the peers of tests/peers (three.js itself is npm's, pinned in
+# tests/peers/three); python3-pil decodes the GIFs as a peer; chromium and firefox-esr run
+# the page's tests (tests/web, driven by puppeteer-core from npm, pinned there);
+# desktop-file-utils, appstream and man-db check the install (tests/install).
+TEST_PACKAGES := $(sort $(WEB_PACKAGES) $(PACKAGE_PACKAGES) libgtest-dev libbenchmark-dev \
+  xvfb xauth xdotool libx11-dev python3-scipy python3-pil chromium firefox-esr \
+  desktop-file-utils appstream man-db)
+SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)
 THREE_DIR := tests/peers/three
 WEB_TESTS_DIR := tests/web
 
-.PHONY: deps debian-deps build test sanitize fuzz soak run bench screenshots animations format clean web web-serve
+.PHONY: deps debian-deps run-deps web-deps package-deps sanitize-deps build test sanitize fuzz soak run bench \
+  screenshots animations format clean web web-serve install package print-packages
 
 deps: debian-deps $(THREE_DIR)/node_modules/.package-lock.json $(WEB_TESTS_DIR)/node_modules/.package-lock.json
 
-debian-deps:
-	@installed=" $$(dpkg-query -W -f='$${db:Status-Status}:$${Package} ' $(PACKAGES) $(NODE_PACKAGES) 2>/dev/null) "; \
+# install-packages(LIST): apt-get installs those of LIST that are missing (as root), or
+# prints the command that would.
+define install-packages
+	@installed=" $$(dpkg-query -W -f='$${db:Status-Status}:$${Package} ' $(1) 2>/dev/null) "; \
 	missing=""; \
-	for p in $(PACKAGES) $(NODE_PACKAGES); do \
+	for p in $(1); do \
 	  case "$$installed" in *" installed:$$p "*) ;; *) missing="$$missing $$p" ;; esac; \
 	done; \
 	if [ -z "$$missing" ]; then exit 0; fi; \
 	if [ "$$(id -u)" -eq 0 ]; then \
-	  echo "make deps: installing$$missing"; \
+	  echo "make: installing$$missing"; \
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
 	else \
-	  echo "make deps: missing packages; run:"; \
+	  echo "make: missing packages; run:"; \
 	  echo "  sudo apt-get install -y --no-install-recommends$$missing"; \
 	  exit 1; \
 	fi
+endef
+debian-deps:
+	$(call install-packages,$(TEST_PACKAGES) $(NODE_PACKAGES))
+run-deps:
+	$(call install-packages,$(RUN_PACKAGES))
+web-deps:
+	$(call install-packages,$(WEB_PACKAGES))
+package-deps:
+	$(call install-packages,$(PACKAGE_PACKAGES))
+sanitize-deps:
+	$(call install-packages,$(SANITIZE_PACKAGES))
+
+# The package list of one command (WHAT=run, web, package, test or sanitize), for
+# tests/install's check that `make run` installs no test tool.
+PACKAGES_OF_run := $(RUN_PACKAGES)
+PACKAGES_OF_web := $(WEB_PACKAGES)
+PACKAGES_OF_package := $(PACKAGE_PACKAGES)
+PACKAGES_OF_test := $(TEST_PACKAGES) $(NODE_PACKAGES)
+PACKAGES_OF_sanitize := $(TEST_PACKAGES) $(NODE_PACKAGES) $(SANITIZE_PACKAGES)
+print-packages:
+	@$(if $(PACKAGES_OF_$(WHAT)),echo $(PACKAGES_OF_$(WHAT)),echo "make print-packages: WHAT=run|web|package|test|sanitize" >&2; exit 2)
 
 # The three.js of package-lock.json, again whenever the lock changes.
 $(THREE_DIR)/node_modules/.package-lock.json: $(THREE_DIR)/package-lock.json | debian-deps
@@ -51,10 +83,13 @@ $(THREE_DIR)/node_modules/.package-lock.json: $(THREE_DIR)/package-lock.json | d
 $(WEB_TESTS_DIR)/node_modules/.package-lock.json: $(WEB_TESTS_DIR)/package-lock.json | debian-deps
 	cd $(WEB_TESTS_DIR) && npm ci --no-audit --no-fund
 
+# A first configure is without the tests (what `make run` needs); `make build` turns them on
+# (GoogleTest and the test tools are then needed, which deps installs).
 $(BUILD_DIR)/CMakeCache.txt:
-	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF
 
 build: deps $(BUILD_DIR)/CMakeCache.txt
+	@grep -q '^BUILD_TESTING:BOOL=ON' $(BUILD_DIR)/CMakeCache.txt || cmake -S . -B $(BUILD_DIR) -DBUILD_TESTING=ON
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 test: deps build web
@@ -66,7 +101,7 @@ test: deps build web
 WEB_DIR ?= build-web
 WEB_PORT ?= 8080
 EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
-web: debian-deps
+web: web-deps
 	app/web/fetch_imgui_source.sh $(WEB_DIR)
 	app/web/fetch_encoder_sources.sh $(WEB_DIR)
 	@test -f $(WEB_DIR)/CMakeCache.txt || $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR) -G Ninja \
@@ -101,9 +136,9 @@ $(ASAN_DIR)/CMakeCache.txt:
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-sanitize: deps $(ASAN_DIR)/CMakeCache.txt
+sanitize: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS)
-	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web" \
+	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web|install" \
 	  --output-junit ctest-junit.xml
 	cc -shared -fPIC -o $(ASAN_DIR)/keep_modules.so tests/sanitize/keep_modules.c
 	cd $(ASAN_DIR) && rm -rf window-smoke && mkdir window-smoke && \
@@ -120,7 +155,7 @@ sanitize: deps $(ASAN_DIR)/CMakeCache.txt
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := convert commands state labs lessons layout core
 FUZZ_OUT := $(ASAN_DIR)/fuzz
-fuzz: deps $(ASAN_DIR)/CMakeCache.txt
+fuzz: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers
 	@mkdir -p $(FUZZ_OUT)/findings $(FUZZ_OUT)/logs
 	@for t in $(FUZZ_TARGETS); do \
@@ -142,7 +177,8 @@ fuzz: deps $(ASAN_DIR)/CMakeCache.txt
 # through `snapshot`, so `make run` still shows something and succeeds.
 GL := ./$(BUILD_DIR)/gimbal-lab
 RUN_SNAPSHOTS := $(BUILD_DIR)/run-snapshots
-run: deps build
+run: run-deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target gimbal-lab
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
 	  $(GL) window; \
 	else \
@@ -153,6 +189,20 @@ run: deps build
 	  done; \
 	  echo "make run: the snapshots are in $$(cd $(RUN_SNAPSHOTS) && pwd)/"; \
 	fi
+
+# Installs the window and its files under PREFIX (README, Install), or builds the .deb
+# (build/gimbal-lab_VERSION_ARCH.deb, CPack). The configure again finds help2man and
+# rsvg-convert when the build was configured before package-deps installed them.
+PREFIX ?= /usr/local
+install: package-deps $(BUILD_DIR)/CMakeCache.txt
+	cmake -S . -B $(BUILD_DIR) > /dev/null
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target gimbal-lab install-files
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
+
+package: package-deps $(BUILD_DIR)/CMakeCache.txt
+	cmake -S . -B $(BUILD_DIR) > /dev/null
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target gimbal-lab install-files
+	cd $(BUILD_DIR) && cpack
 
 # Regenerates the golden images on purpose (the tests never do). Look at each one before
 # committing it.

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       "(ε1 ε2 ε3 ε4, Hamilton products); Euler strings as in scipy (ZYX intrinsic, xyz\n"
       "extrinsic); angles in degrees unless --radians.\n\n"
       "Examples:\n"
-      "  gimbal-lab convert --from matrix --to quaternion 1 0 0  0 0.5 -0.87  0 0.87 0.5\n"
+      "  gimbal-lab convert --from matrix --to quaternion 1 0 0 0 0.5 -0.87 0 0.87 0.5\n"
       "      the lecture notes' worked example: ε = (0.50, 0, 0, 0.87)\n"
       "  gimbal-lab convert --from euler:ZYX --to all 40 90 15\n"
       "      gimbal lock at β = 90°: only α−γ = 25° is determined\n"

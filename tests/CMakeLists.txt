@@ -2,7 +2,9 @@
 #   cpu  plain code and the CLI without rendering;
 #   gl   a headless GL context (OSMesa or EGL, llvmpipe);
 #   x11  an X server (each such test starts Xvfb through xvfb-run);
-#   web  the browser's page (make web) in headless Chromium.
+#   web  the browser's page (make web) in headless Chromium;
+#   install  `cmake --install` and the .deb, run and validated (not sanitized: they test
+#            the packaging, and the program they run is the one the gl tests run).
 include(GoogleTest)
 
 # gimbal_gtest(<target> <label> SOURCES ... LIBS ...): a GoogleTest executable whose tests
@@ -31,3 +33,4 @@ add_subdirectory(window)
 add_subdirectory(hostile)
 add_subdirectory(web)
 add_subdirectory(architecture)
+add_subdirectory(install)

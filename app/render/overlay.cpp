@@ -3,6 +3,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "render/camera.hpp"
@@ -22,18 +23,48 @@ constexpr const char* kExtraGlyphs = u8"°±−×·²³√≈≤≥⊗←→↑�
 // lesson file) and Greek.
 const ImWchar kMoreLetters[] = {0x0100, 0x017F, 0x0386, 0x03CE, 0};
 
+constexpr const char* kSystemFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+// The font named by the options, or the first of fontSearchPath() that can be read; empty
+// with `error` naming every file tried.
+std::string findFont(const OverlayOptions& options, std::string& error) {
+  const std::vector<std::string> candidates =
+      options.fontPath.empty() ? fontSearchPath() : std::vector<std::string>{options.fontPath};
+  std::string tried;
+  for (const std::string& path : candidates) {
+    if (std::ifstream(path)) return path;
+    tried += (tried.empty() ? "" : ", ") + path;
+  }
+  error = "no font file: tried " + tried + " (Debian package fonts-dejavu-core provides " +
+          kSystemFont + ")";
+  return {};
+}
+
 ImU32 toImColor(const Eigen::Vector4f& color) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(color.x(), color.y(), color.z(), color.w()));
 }
 
 }  // namespace
 
-std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::string& error) {
-  if (!std::ifstream(options.fontPath)) {
-    error = "font file " + options.fontPath +
-            " is missing (Debian package fonts-dejavu-core provides it)";
-    return nullptr;
+std::vector<std::string> fontSearchPath() {
+  std::vector<std::string> paths;
+  // The running executable's own path (none in the browser, whose font is preloaded at
+  // the system path).
+  std::error_code noExecutable;
+  const std::filesystem::path executable =
+      std::filesystem::read_symlink("/proc/self/exe", noExecutable);
+  if (!noExecutable) {
+    paths.push_back(
+        (executable.parent_path().parent_path() / "share/gimbal-lab/fonts/DejaVuSans.ttf")
+            .string());
   }
+  paths.push_back(kSystemFont);
+  return paths;
+}
+
+std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::string& error) {
+  const std::string fontPath = findFont(options, error);
+  if (fontPath.empty()) return nullptr;
   std::unique_ptr<Overlay> overlay(new Overlay());
   overlay->context_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(overlay->context_);  // CreateContext keeps an existing one current
@@ -48,12 +79,12 @@ std::unique_ptr<Overlay> Overlay::create(const OverlayOptions& options, std::str
   builder.AddRanges(kMoreLetters);
   builder.AddText(kExtraGlyphs);
   builder.BuildRanges(&overlay->glyphRanges_);
-  ImFont* body = io.Fonts->AddFontFromFileTTF(options.fontPath.c_str(), options.fontPixels, nullptr,
+  ImFont* body = io.Fonts->AddFontFromFileTTF(fontPath.c_str(), options.fontPixels, nullptr,
                                               overlay->glyphRanges_.Data);
-  overlay->bigFont_ = io.Fonts->AddFontFromFileTTF(options.fontPath.c_str(), options.bigFontPixels,
-                                                   nullptr, overlay->glyphRanges_.Data);
+  overlay->bigFont_ = io.Fonts->AddFontFromFileTTF(fontPath.c_str(), options.bigFontPixels, nullptr,
+                                                   overlay->glyphRanges_.Data);
   if (!body || !overlay->bigFont_ || !io.Fonts->Build()) {
-    error = "ImGui could not load the font " + options.fontPath;
+    error = "ImGui could not load the font " + fontPath;
     return nullptr;
   }
   io.FontDefault = body;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scene/scene.hpp"
 
@@ -20,8 +21,13 @@ struct GLFWwindow;
 
 namespace gimbal::render {
 
+// Where DejaVu Sans is looked for, in order: beside an installed executable
+// (PREFIX/bin/gimbal-lab → PREFIX/share/gimbal-lab/fonts/, so an installed copy moved
+// elsewhere, a USB stick's among them, keeps its font), then Debian's fonts-dejavu-core.
+std::vector<std::string> fontSearchPath();
+
 struct OverlayOptions {
-  std::string fontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  std::string fontPath;         // empty: the first file of fontSearchPath() that exists
   float fontPixels = 20.0f;     // body text, readable on a projector at 1280×720
   float bigFontPixels = 44.0f;  // large readouts such as "Effective DOF"
   // The window whose input drives ImGui (via ImGui_ImplGlfw); null for headless, where

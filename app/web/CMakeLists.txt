@@ -2,7 +2,7 @@
 # host and session files (app/web). Everything the page needs lands in site/, which any
 # static file server can host.
 set(SITE_DIR ${PROJECT_BINARY_DIR}/site)
-set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)  # render::OverlayOptions' font
+set(FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)  # render::fontSearchPath()'s system font
 # The page carries only the Unicode blocks that hold every glyph the overlay's atlas asks
 # for (render/overlay.cpp: Latin-1, Latin Extended-A, Greek, the symbols of kExtraGlyphs):
 # 133 KB of DejaVu Sans's 757 KB. The page's goldens catch a glyph left out. fontTools is
