@@ -10,7 +10,8 @@ add_library(gimbal_core STATIC
   platform.cpp
   mount.cpp
   matrix.cpp
-  gimbal_model.cpp)
+  gimbal_model.cpp
+  turns.cpp)
 # Included with their prefix, "core/euler.hpp" (cmake/Rooms.cmake).
 gimbal_room(gimbal_core core)
 target_link_libraries(gimbal_core PUBLIC Eigen3::Eigen)
