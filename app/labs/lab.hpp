@@ -123,7 +123,8 @@ class Lab {
   // itself in step().
   virtual void setPlaying(AppState& state, bool playing) = 0;
   virtual bool playing() const = 0;
-  virtual const char* playNoun() const = 0;         // the button's "play sweep": "sweep"
+  // The button's "play sweep": "sweep", for what Space would play in `state`.
+  virtual const char* playNoun(const AppState& state) const = 0;
   virtual const char* playDescription() const = 0;  // what the help says it plays
 
   // One cycle of what Space plays (the sweep there and back, the run from 0 to its end), as

@@ -51,7 +51,7 @@ void drawControls(AppState& state, const Labs& labs, const PanelOptions& options
   result.changed |= widgets.changed;
   ImGui::Separator();
   button(result, "reset", Command::Reset, false);
-  const std::string play = std::string(options.playing ? "pause " : "play ") + lab.playNoun();
+  const std::string play = std::string(options.playing ? "pause " : "play ") + lab.playNoun(state);
   button(result, play.c_str(), Command::TogglePlay);
   ImGui::Text("camera");
   for (const CameraPreset& preset : lab.cameraPresets()) {

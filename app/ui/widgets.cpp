@@ -95,6 +95,34 @@ void wrapped(const ImVec4& color, const char* format, ...) {
   ImGui::PopStyleColor();
 }
 
+void textWithBars(const std::string& text) {
+  static const std::string kMacron = "\u0304";
+  std::string plain;
+  std::vector<std::size_t> barred;  // where in `plain` each barred letter ends
+  for (std::size_t at = 0;;) {
+    const std::size_t mark = text.find(kMacron, at);
+    plain += text.substr(at, mark - at);
+    if (mark == std::string::npos) break;
+    barred.push_back(plain.size());
+    at = mark + kMacron.size();
+  }
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::TextUnformatted(plain.c_str());
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float size = ImGui::GetFontSize();
+  const ImU32 color = ImGui::GetColorU32(ImGuiCol_Text);
+  for (const std::size_t end : barred) {
+    // The letter before the mark: its bytes back to the start of its UTF-8 sequence.
+    std::size_t begin = end - 1;
+    while (begin > 0 && (static_cast<unsigned char>(plain[begin]) & 0xC0) == 0x80) --begin;
+    const float left = origin.x + ImGui::CalcTextSize(plain.c_str(), plain.c_str() + begin).x;
+    const float right = origin.x + ImGui::CalcTextSize(plain.c_str(), plain.c_str() + end).x;
+    const float y = origin.y + 0.06f * size;
+    draw->AddLine(ImVec2(left + 0.1f * size, y), ImVec2(right - 0.05f * size, y), color,
+                  std::max(1.0f, 0.07f * size));
+  }
+}
+
 void hiddenUntilRevealed(const char* what) { ImGui::TextDisabled("%s: reveal to see", what); }
 
 ImVec4 mix(const ImVec4& a, const ImVec4& b, float t) {
@@ -156,13 +184,22 @@ void Widgets::triple(const char* label, const char* name, double* values, double
 }
 
 void Widgets::snaps(const char* what, double& value, std::initializer_list<double> degrees) {
-  ImGui::Text("snap %s:", what);
+  std::vector<std::pair<std::string, double>> named;
   for (double d : degrees) {
-    ImGui::SameLine();
     char label[16];
     std::snprintf(label, sizeof label, "%g°", d);
-    if (ImGui::Button(label)) {
-      value = d;
+    named.emplace_back(label, d);
+  }
+  choices((std::string("snap ") + what).c_str(), value, named);
+}
+
+void Widgets::choices(const char* what, double& value,
+                      const std::vector<std::pair<std::string, double>>& named) {
+  ImGui::Text("%s:", what);
+  for (const auto& [label, v] : named) {
+    ImGui::SameLine();
+    if (ImGui::Button(label.c_str())) {
+      value = v;
       changed = true;
     }
   }

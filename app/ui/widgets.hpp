@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace gimbal::ui {
@@ -61,6 +62,11 @@ class Transcript {
   Transcript* outer_;
 };
 
+// A line of text whose combining macrons (U+0304, as in "Q̄") are drawn as bars over the
+// letters before them, above a capital's top: the font's own macron, made for lower case,
+// would sit on it.
+void textWithBars(const std::string& text);
+
 // A readout kept from view while the lesson question it answers is open.
 void hiddenUntilRevealed(const char* what);
 
@@ -92,6 +98,9 @@ struct Widgets {
               const char* format, int flags = ImGuiSliderFlags_AlwaysClamp);
   // "snap WHAT: [0°] [25°] ...": a button per value.
   void snaps(const char* what, double& value, std::initializer_list<double> degrees);
+  // "WHAT: [label] [label] ...": a button per named value.
+  void choices(const char* what, double& value,
+               const std::vector<std::pair<std::string, double>>& named);
   void checkbox(const char* label, bool& value);
 
  private:

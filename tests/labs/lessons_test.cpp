@@ -262,7 +262,7 @@ TEST_F(LessonSteps, TryToAimWaitsForSpaceAndAnswersWhereTheRateAndThePerfectGunn
   gunner::GunnerLab& lab = dynamic_cast<gunner::GunnerLab&>(labs.of("gunner"));
   EXPECT_TRUE(lab.exercise.ready());
   EXPECT_FALSE(lab.exercise.running());
-  EXPECT_STREQ(lab.playNoun(), "pass");
+  EXPECT_STREQ(lab.playNoun(s), "pass");
   const double t0 = lab.exercise.time();
   lab.step(s, 1.0, {});
   EXPECT_EQ(lab.exercise.time(), t0);  // it does not start by itself

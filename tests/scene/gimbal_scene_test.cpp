@@ -4,10 +4,13 @@
 #include <string>
 
 #include "core/euler.hpp"
+#include "labs/gimbal/gimbal_lab.hpp"
 #include "labs/gimbal/gimbal_model.hpp"
+#include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "scene/euler_gimbal.hpp"
 #include "scene/models.hpp"
+#include "scene/turns_overlay.hpp"
 #include "scene_queries.hpp"
 
 namespace gimbal::scene {
@@ -195,6 +198,98 @@ TEST(GimbalScene, RingsAreColouredByTheirAxis) {
   EXPECT_EQ(instancesOf(s, m.gimbalRings[0][2].get()).size(), 1u);
   EXPECT_EQ(instancesOf(s, m.gimbalRings[1][0].get()).size(), 1u);
   EXPECT_EQ(instancesOf(s, m.gimbalRings[2][2].get()).size(), 1u);
+}
+
+AppState turnByTurn(const std::string& seq, double a, double b, double c, double turns) {
+  AppState s = gimbal(seq, a, b, c);
+  s.section<GimbalState>().turns = turns;
+  return s;
+}
+
+// The aircraft in the step-through is at the turns made: Eigen's product of them, the later
+// angles not yet turned, for intrinsic and extrinsic strings of both kinds.
+TEST(GimbalTurnsScene, TheBodyIsAtTheTurnsMade) {
+  for (const std::string& seq : kSequences) {
+    for (const auto& [turns, fa, fb, fc] :
+         {std::tuple{0.0, 0.0, 0.0, 0.0}, std::tuple{1.0, 1.0, 0.0, 0.0},
+          std::tuple{1.5, 1.0, 0.5, 0.0}, std::tuple{2.25, 1.0, 1.0, 0.25}}) {
+      const Scene s = sceneOf(turnByTurn(seq, -75, 61, 140, turns));
+      const auto aircraft = instancesOf(s, models().gimbalAircraft.get());
+      ASSERT_EQ(aircraft.size(), 1u);
+      const Eigen::Matrix3d R = aircraft[0]->model.topLeftCorner<3, 3>().cast<double>();
+      EXPECT_TRUE(R.isApprox(peer(seq, -75 * fa, 61 * fb, 140 * fc), 1e-5)) << seq << " " << turns;
+    }
+  }
+}
+
+// The highlighted axis is the turn in progress (or the next), in the world: for Z-Y-X after
+// turn 1, the moved y′ = Rz(α)·e_y; for extrinsic x-y-z always the fixed axis.
+TEST(GimbalTurnsScene, TheTurnAxisIsTheMovedOrTheFixedAxis) {
+  const auto direction = [](const Scene& s) {
+    const auto turn = batches(s, kTagTurnAxis);
+    EXPECT_FALSE(turn.empty());
+    const LineBatch& b = *turn.front();
+    return Eigen::Vector3d(
+        (b.vertices[1].position - b.vertices[0].position).normalized().cast<double>());
+  };
+  const Eigen::Vector3d yPrime = turn('Z', 40) * Eigen::Vector3d::UnitY();
+  EXPECT_NEAR(std::abs(direction(sceneOf(turnByTurn("ZYX", 40, 30, 20, 1.5))).dot(yPrime)), 1.0,
+              1e-6);
+  EXPECT_NEAR(std::abs(direction(sceneOf(turnByTurn("xyz", 40, 30, 20, 1.5))).y()), 1.0, 1e-6);
+  EXPECT_NE(labelContaining(sceneOf(turnByTurn("ZYX", 40, 30, 20, 1.5)), "turn 2 about y′"),
+            nullptr);
+  EXPECT_NE(labelContaining(sceneOf(turnByTurn("ZYX", 40, 30, 20, 2.0)), "next: turn 3 about x″"),
+            nullptr);
+  EXPECT_NE(labelContaining(sceneOf(turnByTurn("xyz", 40, 30, 20, 2.0)), "next: turn 3 about z "),
+            nullptr);
+}
+
+// Each frame a turn left stays drawn, primed, once the body has moved on from it; the whole
+// rotation draws none of the step-through.
+TEST(GimbalTurnsScene, EarlierFramesArePrimedAndTheWholeRotationDrawsNone) {
+  const Scene after2 = sceneOf(turnByTurn("ZYX", 40, 30, 20, 2.5));
+  for (const char* name : {"x", "y′", "z″"}) {
+    EXPECT_NE(labelContaining(after2, name), nullptr) << name;
+  }
+  EXPECT_EQ(labelContaining(sceneOf(turnByTurn("ZYX", 40, 30, 20, 1.0)), "x′"), nullptr)
+      << "after exactly one turn the body's triad is x′y′z′";
+  const Scene whole = sceneOf(turnByTurn("ZYX", 40, 30, 20, 3.0));
+  EXPECT_TRUE(batches(whole, kTagTurnAxis).empty());
+  EXPECT_TRUE(batches(whole, kTagTurnFrames).empty());
+}
+
+// At lock, before turn 3, its axis lies on turn 1's (magenta) unless a lesson asks where.
+TEST(GimbalTurnsScene, AtLockTurnThreesAxisLandsOnTurnOnes) {
+  for (const std::string& seq : {std::string("ZYX"), std::string("xyz"), std::string("ZXZ")}) {
+    const double lock = seq == "ZXZ" ? 0.0 : 90.0;
+    const Scene s = sceneOf(turnByTurn(seq, 40, lock, 15, 2.0));
+    const auto turnAxes = batches(s, kTagTurnAxis);
+    ASSERT_EQ(turnAxes.size(), 2u) << seq;  // turn 3's, and turn 1's as it now stands
+    const auto along = [](const LineBatch* b) {
+      return (b->vertices[1].position - b->vertices[0].position).normalized();
+    };
+    EXPECT_NEAR(std::abs(along(turnAxes[0]).dot(along(turnAxes[1]))), 1.0, 1e-5) << seq;
+    EXPECT_TRUE(turnAxes[0]->vertices[0].color.head<3>().isApprox(kLockHighlight)) << seq;
+    EXPECT_NE(labelContaining(s, "turn 3's axis lies on turn 1's"), nullptr) << seq;
+  }
+  AppState concealed = turnByTurn("ZYX", 40, 90, 15, 2.0);
+  const labs::Lab& lab = labs::registry().of("gimbal");
+  const Scene hidden =
+      labs::gimbal_lab::GimbalView(concealed.section<GimbalState>(), labs::gimbal_lab::kTurnLock)
+          .scene(lab.cameraFor(concealed, 16.0f / 9));
+  EXPECT_EQ(labelContaining(hidden, "turn 3's axis lies on turn 1's"), nullptr);
+  EXPECT_FALSE(
+      batches(hidden, kTagTurnAxis)[0]->vertices[0].color.head<3>().isApprox(kLockHighlight));
+  // Off lock the two axes are apart.
+  const Scene offLock = sceneOf(turnByTurn("ZYX", 40, 60, 15, 2.0));
+  const auto apart = batches(offLock, kTagTurnAxis);
+  ASSERT_EQ(apart.size(), 2u);
+  EXPECT_LT(
+      std::abs(
+          (apart[0]->vertices[1].position - apart[0]->vertices[0].position)
+              .normalized()
+              .dot((apart[1]->vertices[1].position - apart[1]->vertices[0].position).normalized())),
+      0.9);
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ class ControlLab : public TimedLab<ControlState> {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to the end of the run.
-  const char* playNoun() const override { return "run"; }
+  const char* playNoun(const AppState&) const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
   std::vector<Readout> readouts() const override;

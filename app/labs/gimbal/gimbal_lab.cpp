@@ -4,12 +4,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/turns.hpp"
 #include "labs/camera_presets.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/sweep.hpp"
 #include "scene/euler_gimbal.hpp"
+#include "scene/turns_overlay.hpp"
 #include "state/json_fields.hpp"
+#include "text/number_text.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::labs::gimbal_lab {
@@ -34,7 +37,7 @@ EulerSequence stepSequence(const EulerSequence& seq, int step) {
 
 void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
   GimbalState& s = state.section<GimbalState>();
-  checkKeys(g, "\"gimbal\"", {"sequence", "angles", "passive"});
+  checkKeys(g, "\"gimbal\"", {"sequence", "angles", "passive", "turns"});
   if (g.contains("sequence")) s.sequence = readSequence(g["sequence"], "gimbal.sequence");
   if (g.contains("angles")) {
     Eigen::Vector3d a;
@@ -44,25 +47,42 @@ void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
     s.gammaDeg = a[2];
   }
   readIfPresent(g, "passive", "gimbal", s.passive);
+  readIfPresent(g, "turns", "gimbal.turns", s.turns);
 }
 
 nlohmann::ordered_json GimbalLab::writeSection(const AppState& state) const {
   const GimbalState& s = state.section<GimbalState>();
   return {{"sequence", s.sequence.name()},
           {"angles", {s.alphaDeg, s.betaDeg, s.gammaDeg}},
-          {"passive", s.passive}};
+          {"passive", s.passive},
+          {"turns", s.turns}};
 }
 
 void GimbalLab::validate(const AppState& state) const {
   const GimbalState& s = state.section<GimbalState>();
   for (double v : {s.alphaDeg, s.betaDeg, s.gammaDeg}) checkAngle(v, "gimbal.angles");
+  if (!(s.turns >= 0.0 && s.turns <= kAllTurns)) {
+    throw StateError("gimbal.turns must be within [0, 3] (the turns made), got " +
+                     numberText(s.turns));
+  }
 }
 
 GimbalView::GimbalView(const GimbalState& state, Readouts hidden)
     : state_(state), model_(modelOf(state)), hidden_(hidden) {}
 
 scene::Scene GimbalView::scene(const scene::Camera& camera) const {
-  return scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
+  if (state_.turns >= kAllTurns) {
+    return scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
+  }
+  // The step-through: the gimbal at the turns made (the later angles still 0), and over it
+  // the frames and the turn in progress.
+  const GimbalModel partial = GimbalModel::of(
+      state_.sequence, anglesAfterTurns(anglesDeg(state_), state_.turns), state_.passive);
+  // The partial rotation's own determined combination would contradict the panel's.
+  scene::Scene scene = scene::eulerGimbalScene(partial, camera, false);
+  scene::addTurnsOverlay(scene, SequenceTurns::of(state_.sequence, model_.angles), state_.turns,
+                         model_.locked(), !(hidden_ & kTurnLock));
+  return scene;
 }
 
 void GimbalView::drawReadout(const ui::PanelStyle& style) const {
@@ -96,6 +116,8 @@ const std::vector<Parameter>& GimbalLab::parameters() const {
       {"alpha", "α", [](AppState& s) -> double& { return s.section<GimbalState>().alphaDeg; }},
       {"beta", "β", [](AppState& s) -> double& { return s.section<GimbalState>().betaDeg; }},
       {"gamma", "γ", [](AppState& s) -> double& { return s.section<GimbalState>().gammaDeg; }},
+      {"turns", "turns", [](AppState& s) -> double& { return s.section<GimbalState>().turns; }, 0.0,
+       kAllTurns},
   };
   return list;
 }
@@ -132,6 +154,16 @@ std::vector<LabKey> GimbalLab::keys() {
        }},
       {'P', false, "P", "active R / passive C = Rᵀ",
        [](AppState& s) { s.section<GimbalState>().passive = !s.section<GimbalState>().passive; }},
+      {'T', false, "T", "the step-through: one turn more (after all three, none)",
+       [](AppState& s) {
+         double& turns = s.section<GimbalState>().turns;
+         turns = turns >= kAllTurns ? 0.0 : std::floor(turns) + 1.0;
+       }},
+      {'T', true, "Shift+T", "the step-through: one turn back",
+       [](AppState& s) {
+         double& turns = s.section<GimbalState>().turns;
+         turns = std::max(0.0, std::ceil(turns) - 1.0);
+       }},
       {',', false, ",", "α and γ together, −5°: at β = 90° the body does not move", together(-5.0),
        true},
       {'.', false, ".", "α and γ together, +5°", together(5.0), true},
@@ -150,15 +182,41 @@ const std::vector<SweepKey>& betaSweep(const AppState& state) {
   return state.section<GimbalState>().sequence.isProperEuler() ? proper : taitBryan;
 }
 
+// The step-through's play: each turn made in a second, held 0.6 s before the next, and the
+// whole rotation held 1.2 s before it starts again from none.
+const std::vector<SweepKey> kTurnsPlay = {{0, 0},   {0.6, 0}, {1.6, 1}, {2.2, 1},
+                                          {3.2, 2}, {3.8, 2}, {4.8, 3}, {6.0, 3}};
+
+bool steppingThrough(const AppState& state) {
+  return state.section<GimbalState>().turns < kAllTurns;
+}
+
 }  // namespace
 
+const char* GimbalLab::playNoun(const AppState& state) const {
+  const bool turns = sweep_.playing() ? playsTurns_ : steppingThrough(state);
+  return turns ? "turns" : "sweep";
+}
+
+void GimbalLab::setPlaying(AppState& state, bool playing) {
+  playsTurns_ = steppingThrough(state);
+  sweep_.setPlaying(playing);
+}
+
 std::vector<AppState> GimbalLab::playFrames(const AppState& state, double fps) const {
+  if (steppingThrough(state)) return sweepFrames(state, kTurnsPlay, parameters()[3].field, fps);
   return sweepFrames(state, betaSweep(state), parameters()[1].field, fps);
 }
 
 void GimbalLab::step(AppState& state, double dt, const StepInput&) {
   if (!sweep_.playing()) return;
-  state.section<GimbalState>().betaDeg = sweepValue(betaSweep(state), sweep_.advance(dt));
+  GimbalState& s = state.section<GimbalState>();
+  const double seconds = sweep_.advance(dt);
+  if (playsTurns_) {
+    s.turns = sweepValue(kTurnsPlay, seconds);
+  } else {
+    s.betaDeg = sweepValue(betaSweep(state), seconds);
+  }
 }
 
 }  // namespace gimbal::labs::gimbal_lab

@@ -49,11 +49,13 @@ class GimbalLab : public Lab {
   const std::vector<Parameter>& parameters() const override;
   KeyRoles keyRoles() const override;
   std::vector<LabKey> keys() override;
-  void setPlaying(AppState&, bool playing) override { sweep_.setPlaying(playing); }
+  // Space plays the sweep, or in the step-through (turns < 3) the three turns in order.
+  void setPlaying(AppState& state, bool playing) override;
   bool playing() const override { return sweep_.playing(); }
-  const char* playNoun() const override { return "sweep"; }
+  const char* playNoun(const AppState& state) const override;
   const char* playDescription() const override {
-    return "the sweep, β through ±90° (0°/180° for proper Euler), pausing 1 s at each lock";
+    return "the sweep, β through ±90° (0°/180° for proper Euler), pausing 1 s at each lock; in "
+           "the step-through (T), the three turns one after another";
   }
   std::vector<AppState> playFrames(const AppState& state, double fps) const override;
   void step(AppState& state, double dt, const StepInput& input) override;
@@ -64,6 +66,7 @@ class GimbalLab : public Lab {
 
  private:
   SweepClock sweep_;
+  bool playsTurns_ = false;  // what the play started with: the turns, or β
   // The lessons' "together" and "opposite" sliders: how far each has moved α and γ since
   // the step began.
   double togetherDeg_ = 0.0;

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "core/turns.hpp"
 #include "labs/gimbal/gimbal_conventions.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "scene/draw.hpp"
 #include "scene/euler_gimbal.hpp"
+#include "scene/turns_overlay.hpp"
 #include "ui/sequence_picker.hpp"
 
 namespace gimbal::labs::gimbal_lab {
@@ -56,6 +58,103 @@ void composition(const GimbalModel& model) {
   if (model.passive) ImGui::TextColored(kDim, "(that is ε of R; C = Rᵀ has its conjugate)");
 }
 
+// A matrix as a table of numbers with `decimals` decimals.
+void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals) {
+  if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
+                         ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
+                             ImGuiTableFlags_NoHostExtendX)) {
+    return;
+  }
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    ImGui::TableNextRow();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      ImGui::TableNextColumn();
+      ImGui::Text("% .*f", decimals, printable(m(r, c), decimals));
+    }
+  }
+  ImGui::EndTable();
+}
+
+// The factors of the turns made so far, in the order they multiply (the later turn on the
+// right for intrinsic sequences, on the left for extrinsic ones), joined by `times`:
+// "Rz(α)·Ry(β)" with symbols, "Rz(30.0°)·Ry(8.0°)" with the angles turned.
+std::string factorsText(const SequenceTurns& t, int count, const char* letter, const char* times,
+                        const Eigen::Vector3d* turned = nullptr) {
+  std::string text;
+  for (int n = 0; n < count; ++n) {
+    const int i = t.sequence.intrinsic ? n : count - 1 - n;
+    static const char* const kLower[3] = {"x", "y", "z"};
+    const std::string angle = turned ? scene::degreesText((*turned)[i]) : kAngleNames[i];
+    text += std::string(n ? times : "") + letter +
+            kLower[t.sequence.axes[static_cast<std::size_t>(i)]] + "(" + angle + ")";
+  }
+  return text;
+}
+
+// The step-through (core/turns.hpp): the rotation after the turns made, as a product of its
+// factors, its matrix, its quaternion, and the last factor's product written with the
+// notes' Q and Q̄ (docs/math.md §3, composition); at lock, before turn 3, what the lock does
+// to the turns.
+void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hidden) {
+  const SequenceTurns t = SequenceTurns::of(model.sequence, model.angles);
+  const double made = state.turns;
+  const int whole = static_cast<int>(std::floor(made));
+  const int count = std::min(3, static_cast<int>(std::ceil(made)));  // factors with an angle
+  if (made == whole) {
+    ImGui::TextColored(kQuestion, "turn by turn: %d of 3 turns made (T: one more)", whole);
+  } else {
+    ImGui::TextColored(kQuestion, "turn by turn: %d of 3 made, turn %d at %.0f %%", whole,
+                       whole + 1, 100.0 * (made - whole));
+  }
+  const Eigen::Vector3d turned = anglesAfterTurns(model.angles, made);
+  if (count == 0) {
+    ImGui::Text("no turn made: R = 1, q = (0, 0, 0, 1)");
+  } else {
+    ImGui::Text("R = %s = %s", factorsText(t, count, "R", "·").c_str(),
+                factorsText(t, count, "R", "·", &turned).c_str());
+  }
+  numberTable("partial R", eulerToMatrix(model.sequence, turned), 4);
+  const EulerParams q = fromEuler(model.sequence, turned);
+  if (count > 0) {
+    ImGui::Text("q = %s", factorsText(t, count, "q", " ⊗ ").c_str());
+    quaternionText("  ", q);
+  }
+  if (count >= 2) {
+    // The last factor's product: A ⊗ B = Q(B)·A = Q̄(A)·B.
+    const int last = count - 1;
+    const Eigen::Vector3d before = anglesAfterTurns(model.angles, last);
+    const EulerParams so_far = fromEuler(model.sequence, before);
+    const EulerParams factor = EulerParams::fromAxisAngle(
+        Eigen::Vector3d::Unit(t.sequence.axes[static_cast<std::size_t>(last)]), turned[last]);
+    const bool intrinsic = t.sequence.intrinsic;
+    const EulerParams& left = intrinsic ? so_far : factor;
+    const EulerParams& right = intrinsic ? factor : so_far;
+    const std::string p = "P" + std::to_string(last);
+    const std::string f = "q" + std::to_string(last + 1);
+    const std::string a = intrinsic ? p : f, b = intrinsic ? f : p;
+    ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+    if (ImGui::CollapsingHeader("the last product as the notes' matrices")) {
+      ImGui::TextColored(kDim, "%s: the turns before, %s: turn %d", p.c_str(), f.c_str(), count);
+      textWithBars(a + " ⊗ " + b + " = Q(" + b + ")·" + a + " = Q̄(" + a + ")·" + b);
+      ImGui::Text("Q(%s) =", b.c_str());
+      numberTable("Q", compositionQ(right), 3);
+      textWithBars("Q̄(" + a + ") =");
+      numberTable("Qbar", compositionQbar(left), 3);
+    }
+  }
+  if (model.locked() && whole >= 2) {
+    if (hidden & kTurnLock) {
+      hiddenUntilRevealed("where turn 3's axis lies");
+    } else if (hidden & kDetermined) {
+      wrapped(kPinned, "turn 3's axis lies on turn 1's: turns 1 and 3 act as one");
+    } else {
+      wrapped(kPinned, "turn 3's axis lies on turn 1's: turns 1 and 3 act as one, only %s counts",
+              combinationSymbol(model.solution.combination));
+    }
+  }
+  ImGui::Separator();
+}
+
 }  // namespace
 
 namespace {
@@ -82,6 +181,7 @@ void apolloLamps(const GimbalModel& model) {
 
 void drawReadout(const GimbalState& state, const GimbalModel& model, const PanelStyle& style,
                  Readouts hidden) {
+  if (state.turns < kAllTurns) turnByTurn(state, model, hidden);
   const EulerSequence& seq = model.sequence;
   ImGui::Text("sequence %s, %s", seq.name().c_str(),
               seq.intrinsic ? "intrinsic (moving axes)" : "extrinsic (fixed axes)");
@@ -186,6 +286,8 @@ void drawControls(GimbalState& state, Widgets& widgets) {
   widgets.angle("γ", "gamma", state.gammaDeg, -180.0, 180.0);
   widgets.snaps("β", state.betaDeg, {0, 25, 80, 90, -90});
   widgets.checkbox("passive matrix C = Rᵀ", state.passive);
+  widgets.number("turns made", "turns", state.turns, 0.0, kAllTurns, "%.2f");
+  widgets.choices("turn by turn", state.turns, {{"none", 0}, {"1", 1}, {"2", 2}, {"all 3", 3}});
 }
 
 }  // namespace gimbal::labs::gimbal_lab

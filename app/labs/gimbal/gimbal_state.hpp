@@ -11,6 +11,11 @@ struct GimbalState {
   double betaDeg = 20.0;
   double gammaDeg = 10.0;
   bool passive = false;  // the panel shows C = Rᵀ instead of R
+  // The step-through: how many of the three turns are made, 0..3, the next one the
+  // fraction through (core/turns.hpp). 3 is the whole rotation.
+  double turns = 3.0;
 };
+
+inline constexpr double kAllTurns = 3.0;
 
 }  // namespace gimbal

@@ -33,7 +33,7 @@ class GunnerLab : public Lab {
   void setPlaying(AppState& state, bool playing) override;
   // Space plays a try-to-aim pass once one is set up (T), else the sweep.
   bool playing() const override { return sweep_.playing() || exercise.running(); }
-  const char* playNoun() const override { return exercise.ready() ? "pass" : "sweep"; }
+  const char* playNoun(const AppState&) const override { return exercise.ready() ? "pass" : "sweep"; }
   const char* playDescription() const override {
     return "the sweep, elevation 0° → 90° → 0°; or the try-to-aim pass once one is set up (T)";
   }

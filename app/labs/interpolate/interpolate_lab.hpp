@@ -49,7 +49,7 @@ class InterpolateLab : public TimedLab<InterpolateState> {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the paths at wall-clock speed, from the time shown to B.
-  const char* playNoun() const override { return "paths"; }
+  const char* playNoun(const AppState&) const override { return "paths"; }
   const char* playDescription() const override {
     return "the paths from A to B at wall-clock speed";
   }

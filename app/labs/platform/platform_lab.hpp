@@ -49,7 +49,7 @@ class PlatformLab : public TimedLab<PlatformState> {
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
   // Plays the run at wall-clock speed, from the time shown to its end.
-  const char* playNoun() const override { return "run"; }
+  const char* playNoun(const AppState&) const override { return "run"; }
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
   std::vector<Readout> readouts() const override;

@@ -50,7 +50,7 @@ class RatesLab : public TimedLab<RatesState> {
   const std::vector<Parameter>& parameters() const override;
   KeyRoles keyRoles() const override { return {}; }
   std::vector<LabKey> keys() override;
-  const char* playNoun() const override { return "motion"; }
+  const char* playNoun(const AppState&) const override { return "motion"; }
   const char* playDescription() const override {
     return "the motion: the time runs at the chosen speed to the end of the run";
   }

@@ -40,7 +40,7 @@ class ThrowawayLab : public Lab {
   std::vector<LabKey> keys() override { return {}; }
   void setPlaying(AppState&, bool) override {}
   bool playing() const override { return false; }
-  const char* playNoun() const override { return "nothing"; }
+  const char* playNoun(const AppState&) const override { return "nothing"; }
   const char* playDescription() const override { return "nothing: the bar stands still"; }
 
   std::vector<Readout> readouts() const override;
