@@ -105,10 +105,11 @@ void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool
   const Vector3d& a1 = turns.firstAxisAtThird;
   segment(firstAxis, at(-a1, reach + 0.4f), at(a1, reach + 0.4f), opaque(first));
   scene.lines.push_back(std::move(firstAxis));
+  // Optional: the panel says the same, in full.
   scene.labels.push_back({at(-a1, reach + 0.7f),
-                          lockTurn ? "turn 3's axis lies on turn 1's: they act as one"
+                          lockTurn ? "turn 3 on turn 1's axis"
                                    : "turn 1's axis (" + turnAxisName(turns.sequence, 0) + ")",
-                          opaque(first)});
+                          opaque(first), true});
 }
 
 }  // namespace gimbal::scene

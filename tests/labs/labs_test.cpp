@@ -142,8 +142,11 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
                                  deg2rad(s.section<GimbalState>().betaDeg),
                                  deg2rad(s.section<GimbalState>().gammaDeg));
     const EulerSolution solution = matrixToEuler(seq, eulerToMatrix(seq, angles));
-    // The Euler-parameter steps stand away from any lock: no lock banner over them.
-    if (std::string(lessons.current().chapter) == "Euler parameters") {
+    // The Euler-parameter steps and the step-through's first and last stand away from any
+    // lock: no lock banner over them.
+    const std::string title = lessons.current().title;
+    if (std::string(lessons.current().chapter) == "Euler parameters" ||
+        title == "One turn at a time" || title == "Fixed axes, the other way round") {
       EXPECT_FALSE(solution.gimbalLock) << "step " << i + 1;
     } else {
       EXPECT_TRUE(solution.gimbalLock) << "step " << i + 1;
@@ -153,7 +156,8 @@ TEST(Lessons, EveryStepSetsUpAValidSceneAndTheLockStepsAreAtLock) {
       ++locked;
     }
   }
-  EXPECT_EQ(locked, 4);  // β = 90°, the singular matrix, β = −90°, the traps between tools
+  // Turn 3 at the lock, β = 90°, the singular matrix, β = −90°, the traps between tools.
+  EXPECT_EQ(locked, 5);
   EXPECT_EQ(aiming, 1);  // try-to-aim sets a pass up; the others take it away
 }
 

@@ -201,6 +201,7 @@ TEST_F(LessonSteps, NothingShownBeforeTheRevealAnswersTheQuestion) {
       {"25° or 80°?", {"σ2", "× ", "%", "cos e)"}},
       {"Straight up", {"unbounded", "σ2", "× 0.000", "%"}},
       {"The long way round", {"shortest turn"}},
+      {"Turn 3 at the lock", {"lies on turn 1", "act as one", "on turn 1's axis"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.step);
@@ -537,8 +538,9 @@ TEST_F(LessonSteps, OpeningStartsAtTheStepForTheCurrentSceneAndSetsItUp) {
   s = labs::stateFromJson(presetJson("gimbal-zyx"), AppState{});
   lessons.open(s);
   EXPECT_STREQ(lessons.stepLab().name(), "gimbal");
-  EXPECT_EQ(lessons.current().title, "β = 90°");
-  EXPECT_EQ(s.section<GimbalState>().betaDeg, 90.0);
+  EXPECT_EQ(lessons.current().title, "One turn at a time");
+  EXPECT_EQ(s.section<GimbalState>().turns, 0.0);  // the step-through starts from none
+  EXPECT_EQ(s.section<GimbalState>().betaDeg, 60.0);
 
   // Reopened in the same scene, it goes on where it was.
   lessons.next(s);

@@ -270,14 +270,14 @@ TEST(GimbalTurnsScene, AtLockTurnThreesAxisLandsOnTurnOnes) {
     };
     EXPECT_NEAR(std::abs(along(turnAxes[0]).dot(along(turnAxes[1]))), 1.0, 1e-5) << seq;
     EXPECT_TRUE(turnAxes[0]->vertices[0].color.head<3>().isApprox(kLockHighlight)) << seq;
-    EXPECT_NE(labelContaining(s, "turn 3's axis lies on turn 1's"), nullptr) << seq;
+    EXPECT_NE(labelContaining(s, "turn 3 on turn 1's axis"), nullptr) << seq;
   }
   AppState concealed = turnByTurn("ZYX", 40, 90, 15, 2.0);
   const labs::Lab& lab = labs::registry().of("gimbal");
   const Scene hidden =
       labs::gimbal_lab::GimbalView(concealed.section<GimbalState>(), labs::gimbal_lab::kTurnLock)
           .scene(lab.cameraFor(concealed, 16.0f / 9));
-  EXPECT_EQ(labelContaining(hidden, "turn 3's axis lies on turn 1's"), nullptr);
+  EXPECT_EQ(labelContaining(hidden, "turn 3 on turn 1's axis"), nullptr);
   EXPECT_FALSE(
       batches(hidden, kTagTurnAxis)[0]->vertices[0].color.head<3>().isApprox(kLockHighlight));
   // Off lock the two axes are apart.

@@ -37,6 +37,11 @@ const Golden kGoldens[] = {
     {"gimbal-zyx", 96, 0.25},
     {"gimbal-zyx-lock", 96, 0.25},
     {"gimbal-zxz-lock", 96, 0.25},
+    // The step-through after two turns: the same tori with thin triads, axes and an arc
+    // drawn on top, and two 4×4 tables of text in the panel.
+    {"gimbal-steps-two", 96, 0.30},
+    {"gimbal-steps-lock", 96, 0.30},
+    {"gimbal-steps-extrinsic", 96, 0.30},
     // The gimbal's tori again, with plots: many thin polylines whose edges may move.
     {"rates-near-lock", 96, 0.30},
     {"rates-regular", 96, 0.30},

@@ -1,13 +1,15 @@
-// The gimbal lab's lesson vocabulary: its readouts (the lock and what it determines, R and
-// its singular entries, the Euler parameters and the robust extraction's branch, the traps
-// between tools of docs/conventions.md) and the lock lessons' "together"/"opposite" sliders.
-// The steps themselves are assets/lessons/02-euler-angles.toml to 04-conventions.toml.
+// The gimbal lab's lesson vocabulary: its readouts (the step-through's turns, the lock and
+// what it determines, R and its singular entries, the Euler parameters and the robust extraction's
+// branch, the traps between tools of docs/conventions.md) and the lock lessons'
+// "together"/"opposite" sliders. The steps themselves are assets/lessons/02-euler-angles.toml to
+// 04-conventions.toml.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "core/conventions.hpp"
 #include "core/matrix.hpp"
+#include "core/turns.hpp"
 #include "labs/gimbal/gimbal_lab.hpp"
 #include "labs/gimbal/gimbal_model.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
@@ -175,6 +177,23 @@ std::vector<Readout> GimbalLab::readouts() const {
          const RobustExtraction r = slide();
          return 4.0 * std::abs(r.params.toVector()[static_cast<int>(r.branch)]);
        }},
+      {"turns_made", "", "the step-through: how many of the three turns are made (3: all)", 0,
+       [](const AppState& s) { return s.section<GimbalState>().turns; }},
+      {"partial_matrix", "", "R after the turns made (the later angles still 0)", 0,
+       [](const AppState& s) {
+         const GimbalState& g = s.section<GimbalState>();
+         return Eigen::MatrixXd(
+             SequenceTurns::of(g.sequence, deg2rad(1.0) * anglesDeg(g)).at(g.turns));
+       }},
+      of("third_axis", "", "turn 3's axis in the world as it is made: x″ for Z-Y-X, z for x-y-z", 0,
+         [](M m) { return Eigen::MatrixXd(SequenceTurns::of(m.sequence, m.angles).axis[2]); }),
+      of("third_on_first", "°",
+         "the angle between turn 3's axis and turn 1's as it then stands: 0 at the lock", kTurnLock,
+         [](M m) {
+           const SequenceTurns t = SequenceTurns::of(m.sequence, m.angles);
+           return rad2deg(std::atan2(t.axis[2].cross(t.firstAxisAtThird).norm(),
+                                     std::abs(t.axis[2].dot(t.firstAxisAtThird))));
+         }),
       of("turn_axis", "", "the rotation's axis (Euler's theorem)", 0,
          [](M m) { return Eigen::MatrixXd(m.product.toAxisAngle().axis); }),
       of("turn_angle", "°", "the rotation's angle about that axis", 0,
