@@ -1,6 +1,7 @@
 #include "core/turns.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gimbal {
 
@@ -35,6 +36,18 @@ SequenceTurns SequenceTurns::of(const EulerSequence& sequence, const Eigen::Vect
                            ? t.axis[0]
                            : Eigen::Vector3d(axisRotation(sequence.axes[1], angles[1]) * t.axis[0]);
   return t;
+}
+
+std::string SequenceTurns::axisName(int i) const {
+  static const char* const kLetters[3] = {"x", "y", "z"};
+  static const char* const kPrimes[3] = {"", "′", "″"};
+  return std::string(kLetters[sequence.axes[static_cast<std::size_t>(i)]]) +
+         (sequence.intrinsic ? kPrimes[i] : "");
+}
+
+double SequenceTurns::thirdFromFirst() const {
+  return std::atan2(axis[2].cross(firstAxisAtThird).norm(),
+                    std::abs(axis[2].dot(firstAxisAtThird)));
 }
 
 Eigen::Matrix3d SequenceTurns::at(double turns) const {

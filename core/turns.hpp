@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 
 #include "core/euler.hpp"
 #include "core/quaternion.hpp"
@@ -29,6 +30,14 @@ struct SequenceTurns {
   // or the fixed axis e (extrinsic). Every turn is a rotation about it applied from the
   // left: after[i+1] = R(axis[i], angle i)·after[i].
   std::array<Eigen::Vector3d, 3> axis;
+  // The name of the axis turn i is made about, as the notes write it: "z", "y′", "x″" for
+  // intrinsic Z-Y-X (the moved axes), "x", "y", "z" for extrinsic x-y-z (the fixed ones).
+  std::string axisName(int i) const;
+
+  // The angle between turn 3's axis and turn 1's as it then stands (firstAxisAtThird), as
+  // lines: 0 at lock, radians.
+  double thirdFromFirst() const;
+
   // Turn 1's axis as it stands when turn 3 is made: unmoved for intrinsic sequences (later
   // turns about moving axes leave it), carried by turn 2 for extrinsic ones. At gimbal lock
   // it is parallel to axis[2], and turns 1 and 3 add (or subtract) as one.

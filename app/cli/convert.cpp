@@ -18,18 +18,20 @@
 #include "core/euler.hpp"
 #include "core/matrix.hpp"
 #include "core/quaternion.hpp"
+#include "core/turns.hpp"
 #include "rotation_input/rotation_input.hpp"
 #include "text/printable.hpp"
 
 namespace gimbal::cli {
 namespace {
 
-enum class Kind { Matrix, Euler, Quaternion, AxisAngle, Equivalents };
+enum class Kind { Matrix, Euler, Quaternion, AxisAngle, Equivalents, Steps };
 
 struct KindSpec {
   Kind kind;
-  EulerSequence sequence;     // for Kind::Euler, and Kind::Equivalents of one sequence
-  bool allSequences = false;  // Kind::Equivalents of all 24
+  EulerSequence sequence;      // for Kind::Euler, Kind::Steps, and Kind::Equivalents of one
+  bool allSequences = false;   // Kind::Equivalents of all 24
+  bool inputSequence = false;  // Kind::Steps of --from euler:SEQ's own angles ("steps")
 };
 
 EulerSequence parseSequence(const std::string& name) {
@@ -46,12 +48,14 @@ KindSpec parseKind(const std::string& text) {
   if (text == "axis-angle") return {Kind::AxisAngle, {}};
   if (text.rfind("euler:", 0) == 0) return {Kind::Euler, parseSequence(text.substr(6))};
   if (text == "equivalents") return {Kind::Equivalents, {}, true};
+  if (text == "steps") return {Kind::Steps, {}, false, true};
+  if (text.rfind("steps:", 0) == 0) return {Kind::Steps, parseSequence(text.substr(6))};
   if (text.rfind("equivalents:", 0) == 0) {
     return {Kind::Equivalents, parseSequence(text.substr(12))};
   }
   throw UsageError("unknown kind " + quoteValue(text) +
-                   "; valid: matrix, euler:SEQ, quaternion, axis-angle, equivalents[:SEQ]" +
-                   " (SEQ one of: " + EulerSequence::allNamesText() + ")");
+                   "; valid: matrix, euler:SEQ, quaternion, axis-angle, equivalents[:SEQ], " +
+                   "steps[:SEQ]" + " (SEQ one of: " + EulerSequence::allNamesText() + ")");
 }
 
 std::size_t numberCount(Kind kind) {
@@ -64,6 +68,7 @@ std::size_t numberCount(Kind kind) {
     case Kind::AxisAngle:
       return 4;
     case Kind::Equivalents:
+    case Kind::Steps:
       break;  // never an input
   }
   return 0;
@@ -120,6 +125,7 @@ Eigen::Matrix3d readRotation(const KindSpec& from, const std::vector<double>& v,
       case Kind::AxisAngle:
         return readAxisAngle(Eigen::Vector3d(v[0], v[1], v[2]), toRadians(v[3], opt)).toActive();
       case Kind::Equivalents:
+      case Kind::Steps:
         break;  // refused as an input by runConvert
     }
   } catch (const InputError& e) {
@@ -164,13 +170,23 @@ void addQuaternion(Output& out, const Eigen::Matrix3d& R) {
   out.json["quaternion"] = {e[0], e[1], e[2], e[3]};
 }
 
+// Euler's theorem, checked on the numbers: the axis is R's eigenvector of eigenvalue 1
+// (|R·a − a| at rounding level) and trace R = 1 + 2 cos φ.
 void addAxisAngle(Output& out, const Eigen::Matrix3d& R, const ConvertOptions& opt) {
   const EulerParams::AxisAngle aa = fromActiveRobust(R).params.toAxisAngle();
   const double angle = opt.radians ? aa.angle : rad2deg(aa.angle);
+  const double residual = (R * aa.axis - aa.axis).norm();
+  const double trace = R.trace();
   out.text << "axis-angle\n"
            << "  axis  " << formatRow({aa.axis[0], aa.axis[1], aa.axis[2]}) << '\n'
-           << "  angle " << formatNumber(angle) << angleUnit(opt) << '\n';
-  out.json["axis_angle"] = {{"axis", {aa.axis[0], aa.axis[1], aa.axis[2]}}, {"angle", angle}};
+           << "  angle " << formatNumber(angle) << angleUnit(opt) << '\n'
+           << "  Euler's theorem: |R·a − a| = " << formatNumber(residual)
+           << ", trace R = " << formatNumber(trace)
+           << " = 1 + 2 cos φ = " << formatNumber(1 + 2 * std::cos(aa.angle)) << '\n';
+  out.json["axis_angle"] = {{"axis", {aa.axis[0], aa.axis[1], aa.axis[2]}},
+                            {"angle", angle},
+                            {"eigen_residual", residual},
+                            {"trace", trace}};
 }
 
 std::string describe(const EulerSequence& seq) {
@@ -215,6 +231,47 @@ void addEuler(Output& out, const EulerSequence& seq, const Eigen::Matrix3d& R,
                         {"second", second},
                         {"gimbal_lock", sol.gimbalLock},
                         {"determined", determined}});
+}
+
+// The rotation turn by turn (core/turns.hpp): the matrix and the quaternion after each of
+// the three turns, each turn's axis, and at lock turn 3's axis on turn 1's.
+void addSteps(Output& out, const EulerSequence& seq, const Eigen::Vector3d& angles,
+              const ConvertOptions& opt) {
+  static const char* const kAngles[] = {"α", "β", "γ"};
+  const SequenceTurns t = SequenceTurns::of(seq, angles);
+  const double unit = opt.radians ? 1.0 : rad2deg(1.0);
+  const Eigen::Vector3d a = angles * unit;
+  out.text << "steps " << seq.name() << " (" << describe(seq) << "), α β γ "
+           << formatRow({a[0], a[1], a[2]}) << angleUnit(opt) << '\n';
+  nlohmann::ordered_json turns = nlohmann::ordered_json::array();
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i + 1);
+    const Eigen::Matrix3d& M = t.after[k];
+    const Eigen::Vector4d q = t.productAfter[k].toVector();
+    const Eigen::Vector3d& axis = t.axis[static_cast<std::size_t>(i)];
+    out.text << "  turn " << i + 1 << ": " << kAngles[i] << " about " << t.axisName(i) << " = "
+             << formatRow({axis[0], axis[1], axis[2]}) << '\n';
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (int r = 0; r < 3; ++r) {
+      out.text << "    " << (r ? "     " : "R" + std::to_string(i + 1) + " = ")
+               << formatRow({M(r, 0), M(r, 1), M(r, 2)}) << '\n';
+      rows.push_back({M(r, 0), M(r, 1), M(r, 2)});
+    }
+    out.text << "    q" << i + 1 << " = " << formatRow({q[0], q[1], q[2], q[3]}) << '\n';
+    turns.push_back({{"about", t.axisName(i)},
+                     {"axis", {axis[0], axis[1], axis[2]}},
+                     {"matrix", rows},
+                     {"quaternion", {q[0], q[1], q[2], q[3]}}});
+  }
+  const double apart = rad2deg(t.thirdFromFirst());
+  out.text << "  turn 3's axis is " << formatNumber(apart) << "° from turn 1's as it then stands"
+           << (matrixToEuler(seq, t.after[3]).gimbalLock ? ": gimbal lock, turns 1 and 3 act as one"
+                                                         : "")
+           << '\n';
+  out.json["steps"] = {{"seq", seq.name()},
+                       {"angles", {a[0], a[1], a[2]}},
+                       {"turns", turns},
+                       {"third_from_first", apart}};
 }
 
 // Each tool's expression, or "cannot" with the reason, as text and as {"code", "note"} (and
@@ -291,6 +348,11 @@ void runConvert(const ConvertOptions& opt) {
   if (from.kind == Kind::Equivalents)
     throw UsageError("equivalents is an output kind, not an input");
   const std::vector<KindSpec> targets = parseTargets(opt.to);
+  for (const KindSpec& target : targets) {
+    if (target.inputSequence && from.kind != Kind::Euler) {
+      throw UsageError("steps needs --from euler:SEQ (or name the sequence: steps:SEQ)");
+    }
+  }
   const std::size_t expected = numberCount(from.kind);
   if (opt.numbers.size() != expected) {
     throw UsageError("--from " + quoteValue(opt.from) + " takes " + std::to_string(expected) +
@@ -300,6 +362,12 @@ void runConvert(const ConvertOptions& opt) {
   for (const auto& text : opt.numbers) values.push_back(parseFiniteNumber(text));
 
   const Eigen::Matrix3d R = readRotation(from, values, opt);
+  // The angles a step-through of the input's own sequence turns by: as typed.
+  const Eigen::Vector3d typed =
+      from.kind == Kind::Euler
+          ? Eigen::Vector3d(toRadians(values[0], opt), toRadians(values[1], opt),
+                            toRadians(values[2], opt))
+          : Eigen::Vector3d::Zero();
   Output out;
   nlohmann::ordered_json quaternionConventionsJson;
   for (const KindSpec& target : targets) {
@@ -315,6 +383,13 @@ void runConvert(const ConvertOptions& opt) {
         break;
       case Kind::Euler:
         addEuler(out, target.sequence, R, opt);
+        break;
+      case Kind::Steps:
+        if (target.inputSequence) {
+          addSteps(out, from.sequence, typed, opt);
+        } else {
+          addSteps(out, target.sequence, matrixToEuler(target.sequence, R).angles, opt);
+        }
         break;
       case Kind::Equivalents:
         if (quaternionConventionsJson.is_null()) {
@@ -369,6 +444,9 @@ void addConvertCommand(CLI::App& app) {
                Tait-Bryan: XYZ XZY YXZ YZX ZXY ZYX; proper Euler: XYX XZX YXY YZY ZXZ ZYZ
   quaternion   ε1 ε2 ε3 ε4 (vector part, then scalar), or ε4 first with --scalar-first
   axis-angle   ax ay az angle
+  steps[:SEQ]  (output only) the rotation turn by turn: the matrix and the quaternion after
+               each of the three turns and each turn's axis; "steps" turns by the angles
+               typed with --from euler:SEQ, steps:SEQ by the angles euler:SEQ gives
   equivalents  (output only) the active R in scipy, Eigen, MATLAB, three.js, Blender, ROS tf2
                and Unity, for all 24 sequences, or for one with equivalents:SEQ; and the
                quaternion scalar last, scalar first and JPL (docs/conventions.md)
@@ -385,6 +463,8 @@ EXAMPLES
     gimbal-lab convert --from matrix --to quaternion  1 0 0  0 0.5 -0.87  0 0.87 0.5
   Gimbal lock of Z-Y-X at β = 90°: only α-γ = 25° is determined:
     gimbal-lab convert --from euler:ZYX --to euler:ZYX,matrix 40 90 15
+  Z-Y-X one turn at a time; at β = 90° turn 3's axis falls on turn 1's:
+    gimbal-lab convert --from euler:ZYX --to steps 40 90 15
   Everything, as JSON:
     gimbal-lab convert --from axis-angle --to all --json 0 0 1 30
   Spacecraft-style passive matrix from a scalar-first quaternion:

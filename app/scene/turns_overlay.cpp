@@ -14,7 +14,7 @@ using Eigen::Vector3d;
 using Eigen::Vector3f;
 using Eigen::Vector4f;
 
-constexpr const char* kPrimes[4] = {"", "′", "″", "‴"};
+constexpr const char* kPrimes[3] = {"", "′", "″"};
 const Color kTurnColor{1.0f, 0.85f, 0.30f};  // the turn in progress: the lessons' question gold
 
 Vector3f at(const Vector3d& direction, float length) {
@@ -54,12 +54,6 @@ void arc(LineBatch& lines, const Vector3d& axis, const Vector3d& start, double a
 
 }  // namespace
 
-std::string turnAxisName(const EulerSequence& sequence, int i) {
-  static const char* const kLetters[3] = {"x", "y", "z"};
-  return std::string(kLetters[sequence.axes[static_cast<std::size_t>(i)]]) +
-         (sequence.intrinsic ? kPrimes[i] : "");
-}
-
 void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool locked,
                      bool showLock) {
   const int current = static_cast<int>(std::floor(made));  // the turn in progress or next
@@ -88,7 +82,7 @@ void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool
   const Vector3d start = turns.after[i].col(across);
   const double turned = fraction * turns.angles[static_cast<int>(i)];
   arc(turn, axis, start, turned, 1.6f, color);
-  const std::string name = turnAxisName(turns.sequence, current);
+  const std::string name = turns.axisName(current);
   const char* angle = kAngleNames[current];
   const std::string text =
       fraction > 0.0 ? "turn " + std::to_string(current + 1) + " about " + name + ": " + angle +
@@ -106,10 +100,10 @@ void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool
   segment(firstAxis, at(-a1, reach + 0.4f), at(a1, reach + 0.4f), opaque(first));
   scene.lines.push_back(std::move(firstAxis));
   // Optional: the panel says the same, in full.
-  scene.labels.push_back({at(-a1, reach + 0.7f),
-                          lockTurn ? "turn 3 on turn 1's axis"
-                                   : "turn 1's axis (" + turnAxisName(turns.sequence, 0) + ")",
-                          opaque(first), true});
+  scene.labels.push_back(
+      {at(-a1, reach + 0.7f),
+       lockTurn ? "turn 3 on turn 1's axis" : "turn 1's axis (" + turns.axisName(0) + ")",
+       opaque(first), true});
 }
 
 }  // namespace gimbal::scene

@@ -4,8 +4,6 @@
 // an arc of the angle turned so far, and at lock turn 3's axis on turn 1's in magenta.
 #pragma once
 
-#include <string>
-
 #include "core/turns.hpp"
 #include "scene/scene.hpp"
 
@@ -13,10 +11,6 @@ namespace gimbal::scene {
 
 inline constexpr const char* kTagTurnAxis = "turn-axis";  // the turn in progress, or the next
 inline constexpr const char* kTagTurnFrames = "turn-frames";
-
-// The name of the axis turn `i` (0..2) is made about: "z", "y′", "x″" for intrinsic Z-Y-X
-// (the moved axes), "x", "y", "z" for extrinsic x-y-z (the fixed ones).
-std::string turnAxisName(const EulerSequence& sequence, int i);
 
 // `made`: the turns made, in [0, 3). `locked`: the whole rotation is at gimbal lock;
 // `showLock`: say so at turn 3 (a lesson that asks where its axis lies keeps it back).

@@ -2,6 +2,7 @@
 // matches the core library.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -346,6 +347,94 @@ TEST(Convert, HelpDocumentsKindsAndTheWorkedExample) {
   const CommandResult top = runCommand(GIMBAL_LAB_EXE, {"--help"});
   EXPECT_EQ(top.exitCode, 0);
   EXPECT_NE(top.out.find("convert"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+using namespace test;
+
+Eigen::Matrix3d about(int axis, double degrees) {
+  return Eigen::AngleAxisd(deg2rad(degrees), Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+}
+
+// --to steps: Z-Y-X turn by turn against Eigen's AngleAxisd products, the quaternion as built
+// factor by factor, and at β = 90° turn 3's axis on turn 1's.
+TEST(ConvertSteps, EachTurnIsEigensProductSoFar) {
+  const nlohmann::json j = convertJson({"--from", "euler:ZYX", "--to", "steps", "40", "90", "15"});
+  const nlohmann::json& turns = j.at("steps").at("turns");
+  ASSERT_EQ(turns.size(), 3u);
+  const Eigen::Matrix3d expected[3] = {about(2, 40), about(2, 40) * about(1, 90),
+                                       about(2, 40) * about(1, 90) * about(0, 15)};
+  const char* names[3] = {"z", "y′", "x″"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Eigen::Matrix3d R = matrixOf(turns[k]);
+    EXPECT_TRUE(R.isApprox(expected[k], 1e-12)) << k;
+    const EulerParams p = EulerParams::fromVector(quaternionOf(turns[k]));
+    EXPECT_TRUE(p.toActive().isApprox(R, 1e-12)) << k;
+    EXPECT_EQ(turns[k].at("about"), names[k]);
+  }
+  // Turn 3 is about x″ = R2·e_x = −z at the lock: on turn 1's axis.
+  const auto& x2 = turns[2].at("axis");
+  EXPECT_NEAR(x2[2].get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(j.at("steps").at("third_from_first").get<double>(), 0.0, 1e-9);
+  const CommandResult text = convert({"--from", "euler:ZYX", "--to", "steps", "40", "90", "15"});
+  EXPECT_NE(text.out.find("gimbal lock, turns 1 and 3 act as one"), std::string::npos) << text.out;
+}
+
+// steps:SEQ of any input turns by the angles euler:SEQ reads off it; the extrinsic twin
+// passes other frames and ends on the same body.
+TEST(ConvertSteps, OfAnySequenceAndTheExtrinsicTwin) {
+  const nlohmann::json zyx =
+      convertJson({"--from", "euler:xyz", "--to", "steps:ZYX", "30", "60", "40"});
+  EXPECT_EQ(zyx.at("steps").at("seq"), "ZYX");
+  EXPECT_NEAR(zyx.at("steps").at("angles")[0].get<double>(), 40.0, 1e-9);
+  EXPECT_NEAR(zyx.at("steps").at("third_from_first").get<double>(), 30.0, 1e-9);
+  const nlohmann::json xyz =
+      convertJson({"--from", "euler:xyz", "--to", "steps", "30", "60", "40"});
+  const auto& a = zyx.at("steps").at("turns");
+  const auto& b = xyz.at("steps").at("turns");
+  EXPECT_TRUE(matrixOf(b[0]).isApprox(about(0, 30), 1e-12));  // about the fixed x
+  EXPECT_TRUE(matrixOf(b[1]).isApprox(about(1, 60) * about(0, 30), 1e-12));
+  EXPECT_FALSE(matrixOf(a[1]).isApprox(matrixOf(b[1]), 1e-3));
+  EXPECT_TRUE(matrixOf(a[2]).isApprox(matrixOf(b[2]), 1e-12));
+}
+
+TEST(ConvertSteps, WithoutASequenceItIsAOneLineError) {
+  const CommandResult r =
+      convert({"--from", "matrix", "--to", "steps", "1", "0", "0", "0", "1", "0", "0", "0", "1"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(lineCount(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("steps needs --from euler:SEQ"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+// Euler's theorem on the numbers: the axis is R's eigenvector of eigenvalue 1, and
+// trace R = 1 + 2 cos φ.
+TEST(ConvertAxisAngle, TheAxisIsTheEigenvectorOfEigenvalueOne) {
+  const nlohmann::json j =
+      convertJson({"--from", "euler:ZYX", "--to", "axis-angle,matrix", "40", "60", "30"});
+  const Eigen::Matrix3d R = matrixOf(j);
+  const auto& aa = j.at("axis_angle");
+  const Eigen::Vector3d a(aa.at("axis")[0].get<double>(), aa.at("axis")[1].get<double>(),
+                          aa.at("axis")[2].get<double>());
+  EXPECT_LT((R * a - a).norm(), 1e-12);
+  EXPECT_LT(aa.at("eigen_residual").get<double>(), 1e-12);
+  EXPECT_NEAR(aa.at("trace").get<double>(), R.trace(), 1e-15);
+  EXPECT_NEAR(R.trace(), 1 + 2 * std::cos(deg2rad(aa.at("angle").get<double>())), 1e-12);
+  // Eigen's own eigen-decomposition finds the same axis for eigenvalue 1.
+  const Eigen::EigenSolver<Eigen::Matrix3d> solver(R);
+  bool found = false;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(solver.eigenvalues()[i] - 1.0) > 1e-9) continue;
+    const Eigen::Vector3d v = solver.eigenvectors().col(i).real().normalized();
+    EXPECT_NEAR(std::abs(v.dot(a)), 1.0, 1e-9);
+    found = true;
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

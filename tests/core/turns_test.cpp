@@ -103,6 +103,18 @@ TEST_P(EverySequence, AtLockTheThirdAxisLandsOnTheFirst) {
 INSTANTIATE_TEST_SUITE_P(AllStrings, EverySequence, ::testing::ValuesIn(EulerSequence::allNames()),
                          [](const auto& info) { return info.param; });
 
+TEST(SequenceTurnsNames, TheMovedAxesArePrimedTheFixedOnesNot) {
+  const Vector3d a(0.1, 0.2, 0.3);
+  const SequenceTurns zyx = SequenceTurns::of(*EulerSequence::parse("ZYX"), a);
+  EXPECT_EQ(zyx.axisName(0) + " " + zyx.axisName(1) + " " + zyx.axisName(2), "z y′ x″");
+  const SequenceTurns xyz = SequenceTurns::of(*EulerSequence::parse("xyz"), a);
+  EXPECT_EQ(xyz.axisName(0) + " " + xyz.axisName(1) + " " + xyz.axisName(2), "x y z");
+  // Z-Y-X at β = 60°: x″ is 30° from z (90° − β).
+  const SequenceTurns at60 =
+      SequenceTurns::of(*EulerSequence::parse("ZYX"), Vector3d(0.4, deg2rad(60), 0.5));
+  EXPECT_NEAR(rad2deg(at60.thirdFromFirst()), 30.0, 1e-12);
+}
+
 TEST(AnglesAfterTurns, ScalesTheTurnInProgress) {
   const Vector3d a(10, 20, 30);
   EXPECT_TRUE(anglesAfterTurns(a, 0).isZero());

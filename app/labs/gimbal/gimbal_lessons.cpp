@@ -189,11 +189,7 @@ std::vector<Readout> GimbalLab::readouts() const {
          [](M m) { return Eigen::MatrixXd(SequenceTurns::of(m.sequence, m.angles).axis[2]); }),
       of("third_on_first", "°",
          "the angle between turn 3's axis and turn 1's as it then stands: 0 at the lock", kTurnLock,
-         [](M m) {
-           const SequenceTurns t = SequenceTurns::of(m.sequence, m.angles);
-           return rad2deg(std::atan2(t.axis[2].cross(t.firstAxisAtThird).norm(),
-                                     std::abs(t.axis[2].dot(t.firstAxisAtThird))));
-         }),
+         [](M m) { return rad2deg(SequenceTurns::of(m.sequence, m.angles).thirdFromFirst()); }),
       of("turn_axis", "", "the rotation's axis (Euler's theorem)", 0,
          [](M m) { return Eigen::MatrixXd(m.product.toAxisAngle().axis); }),
       of("turn_angle", "°", "the rotation's angle about that axis", 0,
