@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/euler.hpp"
@@ -49,6 +50,21 @@ void arrow(LineBatch& b, const Eigen::Vector3f& from, const Eigen::Vector3f& to,
   segment(b, from, to, color);
   segment(b, to, back + side, color);
   segment(b, to, back - side, color);
+}
+
+void arc(LineBatch& b, const Eigen::Vector3f& center, const Eigen::Vector3d& axis,
+         const Eigen::Vector3d& start, double angle, float radius, const Eigen::Vector4f& color) {
+  Eigen::Vector3d u = start - start.dot(axis) * axis;
+  if (u.norm() < 1e-6) u = axis.unitOrthogonal();
+  u.normalize();
+  const Eigen::Vector3d v = axis.cross(u);
+  const auto point = [&](double a) {
+    return Eigen::Vector3f(center + radius * (std::cos(a) * u + std::sin(a) * v).cast<float>());
+  };
+  const int pieces = std::max(2, static_cast<int>(std::ceil(std::abs(angle) / 0.08)));
+  for (int n = 0; n < pieces; ++n) {
+    segment(b, point(angle * n / pieces), point(angle * (n + 1) / pieces), color);
+  }
 }
 
 Eigen::Vector4f opaque(const Color& c) { return {c.x(), c.y(), c.z(), 1.0f}; }

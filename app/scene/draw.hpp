@@ -25,6 +25,12 @@ void loop(LineBatch& b, const std::vector<Eigen::Vector3f>& points, const Eigen:
 void arrow(LineBatch& b, const Eigen::Vector3f& from, const Eigen::Vector3f& to,
            const Eigen::Vector3f& eye, const Eigen::Vector4f& color);
 
+// An arc of `angle` radians about the unit `axis` through `center`, `radius` from it,
+// starting across the axis from `start` (projected into the plane of the turn; any
+// direction across it when `start` lies along the axis).
+void arc(LineBatch& b, const Eigen::Vector3f& center, const Eigen::Vector3d& axis,
+         const Eigen::Vector3d& start, double angle, float radius, const Eigen::Vector4f& color);
+
 Eigen::Vector4f opaque(const Color& c);
 
 // "35.0°" for an angle in radians, with `decimals` decimals.

@@ -36,22 +36,6 @@ void frameTriad(Scene& scene, LineBatch& lines, const SequenceTurns& turns, int 
   }
 }
 
-// An arc of `angle` radians about the unit `axis`, `radius` from the centre, starting across
-// the axis from `start` (projected into the plane of the turn).
-void arc(LineBatch& lines, const Vector3d& axis, const Vector3d& start, double angle, float radius,
-         const Vector4f& color) {
-  Vector3d u = start - start.dot(axis) * axis;
-  if (u.norm() < 1e-6) u = axis.unitOrthogonal();
-  u.normalize();
-  const Vector3d v = axis.cross(u);
-  const int pieces = std::max(2, static_cast<int>(std::ceil(std::abs(angle) / 0.08)));
-  for (int n = 0; n < pieces; ++n) {
-    const double a0 = angle * n / pieces, a1 = angle * (n + 1) / pieces;
-    segment(lines, at(std::cos(a0) * u + std::sin(a0) * v, radius),
-            at(std::cos(a1) * u + std::sin(a1) * v, radius), color);
-  }
-}
-
 }  // namespace
 
 void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool locked,
@@ -81,7 +65,7 @@ void addTurnsOverlay(Scene& scene, const SequenceTurns& turns, double made, bool
   const int across = (turns.sequence.axes[i] + 1) % 3;
   const Vector3d start = turns.after[i].col(across);
   const double turned = fraction * turns.angles[static_cast<int>(i)];
-  arc(turn, axis, start, turned, 1.6f, color);
+  arc(turn, kGimbalCenter, axis, start, turned, 1.6f, color);
   const std::string name = turns.axisName(current);
   const char* angle = kAngleNames[current];
   const std::string text =

@@ -1,4 +1,5 @@
-// The gimbal lab's step-through: the state's "turns", its keys and its play.
+// The gimbal lab's step-through (the state's "turns", its keys and its play) and Euler's
+// axis.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -39,6 +40,17 @@ TEST(GimbalTurns, RoundTripThroughTheStateFileAndDefaultToTheWholeRotation) {
   EXPECT_EQ(AppState{}.section<GimbalState>().turns, kAllTurns);
   const AppState loaded = labs::stateFromJson(labs::stateToJson(stepThrough(1.25)), AppState{});
   EXPECT_EQ(loaded.section<GimbalState>().turns, 1.25);
+}
+
+TEST(GimbalEulerAxis, RoundTripsThroughTheStateFileAndEShowsIt) {
+  GimbalLab lab;
+  AppState s = stepThrough(kAllTurns);
+  EXPECT_FALSE(s.section<GimbalState>().eulerAxis);
+  press(lab, s, "E");
+  EXPECT_TRUE(s.section<GimbalState>().eulerAxis);
+  const AppState loaded = labs::stateFromJson(labs::stateToJson(s), AppState{});
+  EXPECT_TRUE(loaded.section<GimbalState>().eulerAxis);
+  EXPECT_NE(errorOf(R"({"euler_axis": 1})").find("gimbal"), std::string::npos);
 }
 
 TEST(GimbalTurns, OutsideNoneToThreeIsNamed) {

@@ -8,6 +8,7 @@
 #include "labs/gimbal/gimbal_model.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
+#include "scene/euler_axis.hpp"
 #include "scene/euler_gimbal.hpp"
 #include "scene/models.hpp"
 #include "scene/turns_overlay.hpp"
@@ -290,6 +291,26 @@ TEST(GimbalTurnsScene, AtLockTurnThreesAxisLandsOnTurnOnes) {
               .normalized()
               .dot((apart[1]->vertices[1].position - apart[1]->vertices[0].position).normalized())),
       0.9);
+}
+
+// Euler's theorem: the drawn axis is the eigenvector of R with eigenvalue 1, shown only
+// when asked for and only for the whole rotation.
+TEST(GimbalEulerAxis, TheAxisDrawnIsTheOneRLeavesInPlace) {
+  for (const std::string& seq : kSequences) {
+    AppState s = gimbal(seq, 20, 20, 70);
+    EXPECT_TRUE(batches(sceneOf(s), scene::kTagEulerAxis).empty()) << seq;
+    s.section<GimbalState>().eulerAxis = true;
+    const Scene shown = sceneOf(s);
+    const auto axis = batches(shown, scene::kTagEulerAxis);
+    ASSERT_EQ(axis.size(), 1u) << seq;
+    const Eigen::Vector3d a =
+        (axis[0]->vertices[1].position - axis[0]->vertices[0].position).normalized().cast<double>();
+    const Eigen::Matrix3d R = peer(seq, 20, 20, 70);
+    EXPECT_LT((R * a - a).norm(), 1e-5) << seq;
+    EXPECT_NE(labelContaining(shown, "Euler's axis"), nullptr);
+    s.section<GimbalState>().turns = 1.0;
+    EXPECT_TRUE(batches(sceneOf(s), scene::kTagEulerAxis).empty()) << seq;
+  }
 }
 
 }  // namespace

@@ -42,6 +42,8 @@ const Golden kGoldens[] = {
     {"gimbal-steps-two", 96, 0.30},
     {"gimbal-steps-lock", 96, 0.30},
     {"gimbal-steps-extrinsic", 96, 0.30},
+    // The tori with Euler's axis and its arc, thin white lines, over them.
+    {"gimbal-euler-axis", 96, 0.30},
     // The gimbal's tori again, with plots: many thin polylines whose edges may move.
     {"rates-near-lock", 96, 0.30},
     {"rates-regular", 96, 0.30},

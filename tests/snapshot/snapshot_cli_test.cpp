@@ -268,7 +268,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSnapshot{"UnknownPreset",
                     {"--preset", "gunner-45", "-o", "DIR/x.png"},
-                    "valid: control-shortest, control-unwinding, gimbal-steps-extrinsic, gimbal-steps-lock"},
+                    "valid: control-shortest, control-unwinding, gimbal-euler-axis, gimbal-steps-extrinsic"},
         BadSnapshot{"UnknownScene", {"--scene", "cockpit", "-o", "DIR/x.png"}, "gunner"},
         BadSnapshot{"ElevationTooHigh", {"--elevation", "90.5", "-o", "DIR/x.png"}, "[-90, 90]"},
         BadSnapshot{"ElevationTooLow", {"--elevation", "-91", "-o", "DIR/x.png"}, "[-90, 90]"},

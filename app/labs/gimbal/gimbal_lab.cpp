@@ -9,6 +9,7 @@
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/sweep.hpp"
+#include "scene/euler_axis.hpp"
 #include "scene/euler_gimbal.hpp"
 #include "scene/turns_overlay.hpp"
 #include "state/json_fields.hpp"
@@ -37,7 +38,7 @@ EulerSequence stepSequence(const EulerSequence& seq, int step) {
 
 void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
   GimbalState& s = state.section<GimbalState>();
-  checkKeys(g, "\"gimbal\"", {"sequence", "angles", "passive", "turns"});
+  checkKeys(g, "\"gimbal\"", {"sequence", "angles", "passive", "turns", "euler_axis"});
   if (g.contains("sequence")) s.sequence = readSequence(g["sequence"], "gimbal.sequence");
   if (g.contains("angles")) {
     Eigen::Vector3d a;
@@ -48,6 +49,7 @@ void GimbalLab::readSection(const nlohmann::json& g, AppState& state) const {
   }
   readIfPresent(g, "passive", "gimbal", s.passive);
   readIfPresent(g, "turns", "gimbal.turns", s.turns);
+  readIfPresent(g, "euler_axis", "gimbal", s.eulerAxis);
 }
 
 nlohmann::ordered_json GimbalLab::writeSection(const AppState& state) const {
@@ -55,7 +57,8 @@ nlohmann::ordered_json GimbalLab::writeSection(const AppState& state) const {
   return {{"sequence", s.sequence.name()},
           {"angles", {s.alphaDeg, s.betaDeg, s.gammaDeg}},
           {"passive", s.passive},
-          {"turns", s.turns}};
+          {"turns", s.turns},
+          {"euler_axis", s.eulerAxis}};
 }
 
 void GimbalLab::validate(const AppState& state) const {
@@ -72,7 +75,9 @@ GimbalView::GimbalView(const GimbalState& state, Readouts hidden)
 
 scene::Scene GimbalView::scene(const scene::Camera& camera) const {
   if (state_.turns >= kAllTurns) {
-    return scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
+    scene::Scene scene = scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
+    if (state_.eulerAxis) scene::addEulerAxis(scene, model_.R);
+    return scene;
   }
   // The step-through: the gimbal at the turns made (the later angles still 0), and over it
   // the frames and the turn in progress.
@@ -151,6 +156,10 @@ std::vector<LabKey> GimbalLab::keys() {
        [](AppState& s) {
          switchKind(s.section<GimbalState>().sequence, s.section<GimbalState>().alphaDeg,
                     s.section<GimbalState>().gammaDeg);
+       }},
+      {'E', false, "E", "Euler's axis: the rotation as one turn about one axis, shown / hidden",
+       [](AppState& s) {
+         s.section<GimbalState>().eulerAxis = !s.section<GimbalState>().eulerAxis;
        }},
       {'P', false, "P", "active R / passive C = Rᵀ",
        [](AppState& s) { s.section<GimbalState>().passive = !s.section<GimbalState>().passive; }},

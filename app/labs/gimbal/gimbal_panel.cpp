@@ -155,6 +155,21 @@ void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hid
   ImGui::Separator();
 }
 
+// Euler's theorem on the numbers (docs/math.md §3): the axis a is R's eigenvector of
+// eigenvalue 1, and trace R = 1 + 2 cos φ.
+void eulerTheorem(const GimbalModel& model) {
+  const EulerParams::AxisAngle aa = model.product.toAxisAngle();
+  const Eigen::Vector3d& a = aa.axis;
+  const Eigen::Vector3d Ra = model.R * a;
+  ImGui::Text("Euler's theorem: R is one turn of φ = %.1f° about a", rad2deg(aa.angle));
+  ImGui::Text("a   = (% .4f, % .4f, % .4f)", printable(a[0]), printable(a[1]), printable(a[2]));
+  ImGui::Text("R·a = (% .4f, % .4f, % .4f) = a", printable(Ra[0]), printable(Ra[1]),
+              printable(Ra[2]));
+  ImGui::Text("trace R = %.4f = 1 + 2 cos φ = %.4f", printable(model.R.trace()),
+              printable(1.0 + 2.0 * std::cos(aa.angle)));
+  ImGui::Separator();
+}
+
 }  // namespace
 
 namespace {
@@ -182,6 +197,7 @@ void apolloLamps(const GimbalModel& model) {
 void drawReadout(const GimbalState& state, const GimbalModel& model, const PanelStyle& style,
                  Readouts hidden) {
   if (state.turns < kAllTurns) turnByTurn(state, model, hidden);
+  if (state.eulerAxis && state.turns >= kAllTurns) eulerTheorem(model);
   const EulerSequence& seq = model.sequence;
   ImGui::Text("sequence %s, %s", seq.name().c_str(),
               seq.intrinsic ? "intrinsic (moving axes)" : "extrinsic (fixed axes)");
@@ -286,6 +302,7 @@ void drawControls(GimbalState& state, Widgets& widgets) {
   widgets.angle("γ", "gamma", state.gammaDeg, -180.0, 180.0);
   widgets.snaps("β", state.betaDeg, {0, 25, 80, 90, -90});
   widgets.checkbox("passive matrix C = Rᵀ", state.passive);
+  widgets.checkbox("Euler's axis (E)", state.eulerAxis);
   widgets.number("turns made", "turns", state.turns, 0.0, kAllTurns, "%.2f");
   widgets.choices("turn by turn", state.turns, {{"none", 0}, {"1", 1}, {"2", 2}, {"all 3", 3}});
 }

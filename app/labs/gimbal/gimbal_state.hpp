@@ -14,6 +14,9 @@ struct GimbalState {
   // The step-through: how many of the three turns are made, 0..3, the next one the
   // fraction through (core/turns.hpp). 3 is the whole rotation.
   double turns = 3.0;
+  // Euler's theorem: the rotation's one axis and angle, drawn through the body and written
+  // out in the panel.
+  bool eulerAxis = false;
 };
 
 inline constexpr double kAllTurns = 3.0;
