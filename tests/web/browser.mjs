@@ -1,8 +1,9 @@
-// Debian's Chromium (never a downloaded one) driven through puppeteer-core, and what the
-// tests need of a Gimbal Lab page: wait until it has drawn and gone idle, send input and
-// wait for the frames that show it, dismiss the first-start hint, take a screenshot as
+// Debian's Chromium and Firefox (never downloaded ones) driven through puppeteer-core, and
+// what the tests need of a Gimbal Lab page: wait until it has drawn and gone idle, send input
+// and wait for the frames that show it, dismiss the first-start hint, take a screenshot as
 // pixels, read the page's test contract (window.gimbalLab: frames, widgets, state(), link,
 // status; see build-web/site/index.html).
+import {spawn} from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
@@ -10,49 +11,101 @@ import puppeteer from "puppeteer-core";
 
 import {decodePng} from "./images.mjs";
 
-const CHROMIUM = "/usr/bin/chromium";
-
 // The golden images' size (gimbal-lab snapshot's default) and scale: canvas pixels =
 // CSS pixels, so widget rects and mouse coordinates are the same numbers.
 export const VIEWPORT = {width: 1280, height: 720, deviceScaleFactor: 1};
 
-// No GPU here: WebGL2 through SwiftShader (ANGLE's software Vulkan). puppeteer adds
-// --headless=new and its automation defaults (among them --force-color-profile=srgb, so
-// the screenshot's bytes are the canvas's bytes).
-const FLAGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-               "--no-first-run", "--disable-background-networking",
-               "--disable-component-update", "--disable-sync"];
+// No GPU here: each browser's WebGL2 is a software renderer. Each is launched headless, with
+// a fresh profile. Which browser is which:
+//  - chromium: over the DevTools protocol; WebGL2 through SwiftShader (ANGLE's software
+//    Vulkan). puppeteer adds --headless=new and its automation defaults (among them
+//    --force-color-profile=srgb, so the screenshot's bytes are the canvas's bytes).
+//  - firefox: over WebDriver BiDi; WebGL2 through Mesa's llvmpipe on EGL's surfaceless
+//    display. Firefox decides at start-up whether it has GL by probing an X display
+//    (toolkit/xre/glxtest), even when headless; without one it has no WebGL at all
+//    ("Exhausted GL driver options", webgl.force-enabled or not). So it gets an Xvfb of its
+//    own as its DISPLAY (`needsX`), on which it draws nothing. puppeteer's own Firefox prefs
+//    (no updates, no first-run pages, ...) are all it needs besides.
+// `protocol` is puppeteer's name of the protocol; `options(webgl)` are the rest of
+// puppeteer.launch's options, with WebGL turned off when `webgl` is false (the nowebgl
+// group's browser).
+export const BROWSERS = {
+  chromium: {
+    executablePath: "/usr/bin/chromium",
+    protocol: "cdp",
+    options: (webgl) => ({args: [
+      "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync",
+      ...(webgl ? [] : ["--disable-3d-apis"])]}),
+  },
+  firefox: {
+    executablePath: "/usr/bin/firefox-esr",
+    protocol: "webDriverBiDi",
+    needsX: true,
+    options: (webgl) => ({browser: "firefox",
+                          extraPrefsFirefox: webgl ? {} : {"webgl.disabled": true}}),
+  },
+};
 
 // The app draws a few frames after each event and then none while idle: it has settled once
 // it says it is idle (gimbalLab.idle()) and its frame count has not moved, at this many
 // animation frames in a row. Its frames are drawn in the browser's animation frames, so an
 // event that came in meanwhile has shown itself by then.
 const QUIET_FRAMES = 3;
-const LOAD_TIMEOUT_MS = 60000;  // SwiftShader compiling the shaders on a busy 2-core box
+const LOAD_TIMEOUT_MS = 60000;  // a software renderer compiling the shaders on a busy 2-core box
 
-// `extraFlags` go after FLAGS (the nowebgl group's --disable-3d-apis).
-export async function launchBrowser(extraFlags = []) {
-  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "gimbal-lab-chromium-"));
-  const removeProfile = () => fs.rmSync(userDataDir, {recursive: true, force: true});
+// Launches `name` (a key of BROWSERS); resolves to {browser, close()}.
+export async function launchBrowser(name, {webgl = true} = {}) {
+  const {executablePath, protocol, needsX, options} = BROWSERS[name];
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), `gimbal-lab-${name}-`));
+  let display = null;
+  const cleanUp = () => {
+    display?.stop();
+    fs.rmSync(userDataDir, {recursive: true, force: true});
+  };
   let browser;
   try {
-    browser = await puppeteer.launch({executablePath: CHROMIUM, headless: true,
-                                      args: [...FLAGS, ...extraFlags], userDataDir,
-                                      defaultViewport: VIEWPORT});
+    const launch = {executablePath, protocol, headless: true, userDataDir,
+                    defaultViewport: VIEWPORT, ...options(webgl)};
+    if (needsX) {
+      display = await startXvfb();
+      // That display only: under a desktop's Wayland compositor the probe would find its GPU.
+      const {WAYLAND_DISPLAY, ...env} = process.env;
+      launch.env = {...env, DISPLAY: display.name};
+    }
+    browser = await puppeteer.launch(launch);
   } catch (error) {
-    removeProfile();
+    cleanUp();
     throw error;
   }
-  // A test killed mid-run (Ctrl+C, CTest's timeout) still leaves no profile behind;
-  // puppeteer itself kills the browser on those signals.
-  process.once("exit", removeProfile);
+  // A test killed mid-run (Ctrl+C, CTest's timeout) still leaves no profile (nor X server)
+  // behind; puppeteer itself kills the browser on those signals.
+  process.once("exit", cleanUp);
   return {
     browser,
     async close() {
       await browser.close().catch(() => browser.process()?.kill("SIGKILL"));
-      removeProfile();
+      cleanUp();
     },
   };
+}
+
+// An Xvfb on a display number it picks itself (-displayfd: the lowest free one, clear of the
+// x11 tests' fixed ones and of another run's); resolves to {name (":N"), stop()}. Depth 24:
+// the probe passes no other.
+async function startXvfb() {
+  const xvfb = spawn("/usr/bin/Xvfb", ["-displayfd", "3", "-screen", "0", "1280x720x24"],
+                     {stdio: ["ignore", "ignore", "ignore", "pipe"]});
+  const number = await new Promise((resolve, reject) => {
+    let text = "";
+    xvfb.stdio[3].on("data", (chunk) => {
+      text += chunk;
+      if (text.endsWith("\n")) resolve(text.trim());
+    });
+    xvfb.once("error", reject);
+    xvfb.once("exit", (code) => reject(new Error(`Xvfb exited (${code}) before it started`)));
+  });
+  return {name: `:${number}`, stop: () => xvfb.kill()};
 }
 
 // Runs in the page before its scripts: notes the app's frame count when an input event

@@ -23,6 +23,13 @@ import {compareImages, findCopyLinkButton} from "./images.mjs";
 // in 95 800 pixels (10 %) by more than 32, mean 15; the closest pair of goldens measured
 // (interpolate-regular's page against interpolate-near-lock) in 56 300 pixels (6 %), mean
 // 7.8.
+// Firefox needs no tolerance of its own: it renders through llvmpipe, as the goldens were.
+// Measured on 2026-12-21 (Firefox 153 ESR, the same 14 goldens), its pages are nearly the
+// goldens' bytes: the largest difference is 8 to 13 levels and the mean 0.001 to 0.019, but
+// for one pixel of platform-pitch-over (46 levels) and the rates scenes' last digits above
+// (90 and 118 pixels over 32, at most 0.013 %). None of its pages passes as another preset's
+// golden either, of all 182 pairs: the closest is again interpolate-regular's page against
+// interpolate-near-lock, 56 300 pixels (6 %), mean 7.6.
 export const TOLERANCE = {threshold: 32, maxFraction: 0.001, maxMean: 0.6};
 
 const percent = (fraction) => `${(fraction * 100).toFixed(3)} %`;

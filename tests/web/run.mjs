@@ -1,14 +1,16 @@
 // The browser tests of the web build:
 //   node tests/web/run.mjs --site DIR --goldens DIR --out DIR [--only GROUP]
-// serves DIR (build-web/site) on 127.0.0.1, drives Debian's Chromium at it and runs the
-// test groups (all, or the one --only names: CTest registers each as its own test).
+//                          [--browser chromium|firefox]
+// serves DIR (build-web/site) on 127.0.0.1, drives Debian's Chromium (or Firefox) at it and
+// runs the test groups (all, or the one --only names: CTest registers each, in each browser,
+// as its own test).
 // Prints one line per failed check and a PASS/FAIL line per group; exits 0 when all pass,
 // 1 when a check failed, 2 on a bad command line.
 import fs from "node:fs";
 import path from "node:path";
 import {parseArgs} from "node:util";
 
-import {launchBrowser} from "./browser.mjs";
+import {BROWSERS, launchBrowser} from "./browser.mjs";
 import corrupt from "./groups/corrupt.mjs";
 import dpr from "./groups/dpr.mjs";
 import files from "./groups/files.mjs";
@@ -28,13 +30,15 @@ const GROUPS = {timing, goldens, input, link, corrupt, files, lessons, singlefil
 // Lesson files a teacher would put beside the page, for the lessons group's #lessons= link.
 const TEST_LESSONS = path.join(path.dirname(new URL(import.meta.url).pathname), "../labs/lessons");
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
-              `[--only ${Object.keys(GROUPS).join("|")}]`;
+              `[--only ${Object.keys(GROUPS).join("|")}] ` +
+              `[--browser ${Object.keys(BROWSERS).join("|")}]`;
 
 function commandLine() {
   let values;
   try {
     ({values} = parseArgs({options: {site: {type: "string"}, goldens: {type: "string"},
-                                     out: {type: "string"}, only: {type: "string"}}}));
+                                     out: {type: "string"}, only: {type: "string"},
+                                     browser: {type: "string", default: "chromium"}}}));
   } catch (error) {
     return {error: error.message};
   }
@@ -49,13 +53,15 @@ function commandLine() {
   if (!fs.existsSync(path.join(values.site, "index.html"))) {
     return {error: `--site ${values.site}: no index.html in it`};
   }
+  if (!BROWSERS[values.browser]) return {error: `--browser ${values.browser}: no such browser`};
   if (values.only && !GROUPS[values.only]) return {error: `--only ${values.only}: no such group`};
   return {options: values};
 }
 
-// What a group gets: the browser, the site's URL, the folders, and check(ok, reason), which
-// prints and records `reason` when `ok` is false and returns `ok`. `reason` may be a
-// function, called only on failure (when it writes the failure's images).
+// What a group gets: the browser and its name (a key of BROWSERS), the site's URL, the
+// folders, and check(ok, reason), which prints and records `reason` when `ok` is false and
+// returns `ok`. `reason` may be a function, called only on failure (when it writes the
+// failure's images).
 async function runGroup(name, context) {
   const failures = [];
   const check = (ok, reason) => {
@@ -86,19 +92,19 @@ async function main() {
   }
   fs.mkdirSync(options.out, {recursive: true});
   const server = await startServer(options.site, {"/test-lessons/": TEST_LESSONS});
-  let chromium;
+  let launched;
   try {
-    chromium = await launchBrowser();
-    const context = {browser: chromium.browser, siteUrl: server.url,
-                     site: path.resolve(options.site), goldens: path.resolve(options.goldens),
-                     out: path.resolve(options.out)};
+    launched = await launchBrowser(options.browser);
+    const context = {browser: launched.browser, browserName: options.browser,
+                     siteUrl: server.url, site: path.resolve(options.site),
+                     goldens: path.resolve(options.goldens), out: path.resolve(options.out)};
     let passed = true;
     for (const name of options.only ? [options.only] : Object.keys(GROUPS)) {
       passed = (await runGroup(name, context)) && passed;
     }
     return passed ? 0 : 1;
   } finally {
-    await chromium?.close();
+    await launched?.close();
     await server.close();
   }
 }

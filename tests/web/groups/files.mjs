@@ -7,7 +7,7 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-import {chooseFile, focusCanvas, openPage, openScene, pageState, pressAndSettle,
+import {BROWSERS, chooseFile, focusCanvas, openPage, openScene, pageState, pressAndSettle,
         settle} from "../browser.mjs";
 import {catchDownloads} from "../downloads.mjs";
 import {judge} from "../golden.mjs";
@@ -23,8 +23,9 @@ const BAD_FILES = {"bad-elevation.json": '{"gunner": {"elevation": "high"}}',
 
 const status = (page) => page.evaluate(() => window.gimbalLab.status);
 
-export default async function files({browser, siteUrl, goldens, out, check, log}) {
-  const downloads = await catchDownloads(browser);
+export default async function files({browser, browserName, siteUrl, goldens, out, check,
+                                      log}) {
+  const downloads = await catchDownloads(browser, BROWSERS[browserName].protocol);
   const folder = fs.mkdtempSync(path.join(os.tmpdir(), "gimbal-lab-files-"));
   try {
     const saved = await save();

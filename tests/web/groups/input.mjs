@@ -61,9 +61,10 @@ const cameraDistance = (state) => typeof state.camera === "object"
     : null;
 
 // One notch of a mouse wheel is 100 CSS pixels of deltaY in Chromium, negative away from the
-// user. The app zooms 10% a notch (app/window/camera_control.cpp), in towards the target
-// when the wheel turns away, as GLFW gives it on the desktop; Emscripten 3.1.6's GLFW once
-// passed the pixels with the browser's sign, and one notch went to the limit, the wrong way.
+// user (puppeteer's wheel sends Firefox pixels too). The app zooms 10% a notch
+// (app/window/camera_control.cpp), in towards the target when the wheel turns away, as GLFW
+// gives it on the desktop; Emscripten 3.1.6's GLFW once passed the pixels with the browser's
+// sign, and one notch went to the limit, the wrong way.
 async function wheelZoomsANotch(browser, siteUrl, check, log) {
   const page = await openScene(browser, siteUrl, "preset=gunner-80");
   await sendInput(page, () => page.mouse.move(SCENE.x + SCENE.width / 2, SCENE.height / 2));

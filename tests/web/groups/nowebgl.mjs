@@ -1,12 +1,13 @@
 // A browser without WebGL2 (its 3D APIs turned off, as a locked-down or very old one has
 // them): the page says so in words (#nowebgl) instead of a canvas, and never starts the
-// app. Needs a Chromium of its own: --disable-3d-apis is a command-line flag.
+// app. Needs a browser of its own: WebGL is turned off at its launch (browser.mjs: Chromium's
+// --disable-3d-apis, Firefox's webgl.disabled).
 import {launchBrowser, loadPage} from "../browser.mjs";
 
-export default async function nowebgl({siteUrl, check, log}) {
-  const chromium = await launchBrowser(["--disable-3d-apis"]);
+export default async function nowebgl({browserName, siteUrl, check, log}) {
+  const launched = await launchBrowser(browserName, {webgl: false});
   try {
-    const page = await loadPage(chromium.browser, `${siteUrl}index.html#preset=gunner-80`);
+    const page = await loadPage(launched.browser, `${siteUrl}index.html#preset=gunner-80`);
     await page.waitForNetworkIdle({idleTime: 500, timeout: 10000});  // all it will fetch
     const seen = await page.evaluate(() => ({
       text: document.getElementById("nowebgl")?.textContent ?? null,
@@ -31,6 +32,6 @@ export default async function nowebgl({siteUrl, check, log}) {
     check(page.problems.length === 0, page.problems.join("; "));
     await page.close();
   } finally {
-    await chromium.close();
+    await launched.close();
   }
 }

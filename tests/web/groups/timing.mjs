@@ -39,9 +39,9 @@ export default async function timing({browser, siteUrl, site, check, log}) {
   await page.close();
 
   // index.html preloads its three files: they are asked for together, while the page checks
-  // that WebGL2 exists by making a context (which starts SwiftShader), not after it.
+  // that WebGL2 exists by making a context (which starts the software renderer), not after it.
   log(`first frame ${measured.firstFrameMs.toFixed(0)} ms after navigation start ` +
-      "(Chromium 156, SwiftShader, no cache)");
+      `(${await browser.version()}, no cache)`);
   const siteFiles = new Set(fs.readdirSync(site));
   const rows = [["file", "asked at", "loaded at", "transferred", "body", "gzip -9", "gzip/body"]];
   const total = {transfer: 0, body: 0, gzip: 0};

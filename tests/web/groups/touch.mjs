@@ -1,10 +1,9 @@
 // Touch, as a phone or tablet gives it: the page (index.html) turns one finger into the left
 // mouse button and two into the right button's drag, their spreading into the wheel. One
 // finger drags the elevation slider and orbits the scene; spreading two fingers zooms in.
-// The fingers go through the DevTools protocol (Input.dispatchTouchEvent) to a page with
-// touch emulated.
-import {VIEWPORT, dismissHint, openPage, pageState, pageWidgets, screenshot, sendInput,
-        settle} from "../browser.mjs";
+// The fingers go to a page with touch emulated, through the browser's protocol (touchScreen).
+import {BROWSERS, VIEWPORT, dismissHint, openPage, pageState, pageWidgets, screenshot,
+        sendInput, settle} from "../browser.mjs";
 import {panelRight} from "../images.mjs";
 import {jsonDifference} from "../json.mjs";
 
@@ -12,33 +11,65 @@ const STEPS = 6;  // touch moves per gesture
 
 const distance = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
 
+// The page's touch screen over `protocol` (the browser's BROWSERS entry's): {down(points),
+// move(points), up()}, `points` [{id, x, y}] of every finger (CSS pixels), each event
+// followed by the app's frames.
+//  - Chromium: the DevTools protocol's Input.dispatchTouchEvent, all fingers in each event
+//    as a touch screen reports them (puppeteer's touchscreen sends one finger an event): a
+//    touchMove lists every finger down; the touchEnd none (it lifts them all).
+//  - Firefox: WebDriver BiDi's touch pointers, one per finger, through puppeteer's
+//    touchscreen: a gesture's step is one touchmove per finger.
+async function touchScreen(page, protocol) {
+  if (protocol === "cdp") {
+    const cdp = await page.createCDPSession();
+    const send = (type, touchPoints) => sendInput(
+        page, () => cdp.send("Input.dispatchTouchEvent", {type, touchPoints}));
+    return {down: (points) => send("touchStart", points),
+            move: (points) => send("touchMove", points), up: () => send("touchEnd", [])};
+  }
+  let fingers = [];  // puppeteer's handles, by id
+  return {
+    async down(points) {
+      for (const {id, x, y} of points) {
+        await sendInput(page, async () => {
+          fingers[id] = await page.touchscreen.touchStart(x, y);
+        });
+      }
+    },
+    async move(points) {
+      for (const {id, x, y} of points) await sendInput(page, () => fingers[id].move(x, y));
+    },
+    async up() {
+      for (const finger of fingers) await sendInput(page, () => finger.end());
+      fingers = [];
+    },
+  };
+}
+
 // Fingers put down at `from` ([[x, y], ...], CSS pixels; finger i has id i), moved in
-// STEPS steps to `to` and lifted there, each step followed by the app's frames. A touchMove
-// lists every finger down; the touchEnd none (it lifts them all).
-async function gesture(page, cdp, from, to) {
+// STEPS steps to `to` and lifted there.
+async function gesture(page, screen, from, to) {
   const at = (k) => from.map(([x, y], id) => ({id, x: x + (to[id][0] - x) * k,
                                                y: y + (to[id][1] - y) * k}));
-  const send = (type, touchPoints) => sendInput(
-      page, () => cdp.send("Input.dispatchTouchEvent", {type, touchPoints}));
-  await send("touchStart", at(0));
-  for (let step = 1; step <= STEPS; ++step) await send("touchMove", at(step / STEPS));
-  await send("touchEnd", []);
+  await screen.down(at(0));
+  for (let step = 1; step <= STEPS; ++step) await screen.move(at(step / STEPS));
+  await screen.up();
   await settle(page);
 }
 
-export default async function touch({browser, siteUrl, check, log}) {
-  // hasTouch: touch events and navigator.maxTouchPoints; isMobile would also change the
-  // viewport's meta handling, which a tablet's desktop-like page does not need.
+export default async function touch({browser, browserName, siteUrl, check, log}) {
+  // hasTouch: touch events and (in Chromium) navigator.maxTouchPoints; isMobile would also
+  // change the viewport's meta handling, which a tablet's desktop-like page does not need.
   const page = await openPage(browser, `${siteUrl}index.html#preset=gunner-25`,
                               {viewport: {...VIEWPORT, hasTouch: true, isMobile: false}});
   await settle(page);
   await dismissHint(page);
-  const cdp = await page.createCDPSession();
+  const screen = await touchScreen(page, BROWSERS[browserName].protocol);
   const coarse = await page.evaluate(() => matchMedia("(pointer: coarse)").matches);
   const r = (await pageWidgets(page)).elevation;
   if (!r) throw new Error("the gunner panel published no 'elevation' widget");
   // With (pointer: coarse) the app starts at font scale 1.5: its rects are half as large
-  // again as the mouse page's 26 px.
+  // again as the mouse page's 26 px. Chromium's touch emulation has it, Firefox's not.
   log(`(pointer: coarse) ${coarse ? "matches" : "does not match"}; elevation slider ` +
       `${r.width}×${r.height} px`);
 
@@ -46,7 +77,7 @@ export default async function touch({browser, siteUrl, check, log}) {
   // its right end.
   const before = await pageState(page);
   const y = r.y + r.height / 2;
-  await gesture(page, cdp, [[r.x + r.width * (25 + 90) / 180, y]], [[r.x + r.width + 40, y]]);
+  await gesture(page, screen, [[r.x + r.width * (25 + 90) / 180, y]], [[r.x + r.width + 40, y]]);
   const slid = await pageState(page);
   log(`slider: elevation ${before.gunner.elevation}° → ${slid.gunner.elevation}°`);
   check(Math.abs(slid.gunner.elevation - 90) < 1,
@@ -60,7 +91,7 @@ export default async function touch({browser, siteUrl, check, log}) {
   const shot = await screenshot(page);
   const [cx, cy] = [(panelRight(shot) + shot.width) / 2, shot.height / 2];
   const orbit = async () => {
-    await gesture(page, cdp, [[cx - 60, cy - 40]], [[cx + 60, cy]]);
+    await gesture(page, screen, [[cx - 60, cy - 40]], [[cx + 60, cy]]);
     return (await pageState(page)).camera;
   };
   const orbited = (camera) => jsonDifference(slid.camera, camera) !== null;
@@ -78,7 +109,7 @@ export default async function touch({browser, siteUrl, check, log}) {
 
   // Two fingers 80 px apart spread to 400 px: the wheel's zoom, the eye nearer its target.
   if (free) {
-    await gesture(page, cdp, [[cx - 40, cy], [cx + 40, cy]], [[cx - 200, cy], [cx + 200, cy]]);
+    await gesture(page, screen, [[cx - 40, cy], [cx + 40, cy]], [[cx - 200, cy], [cx + 200, cy]]);
     const pinched = (await pageState(page)).camera;
     const [far, near] = [distance(camera.eye, camera.target),
                          distance(pinched.eye, pinched.target)];
