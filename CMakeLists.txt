@@ -48,7 +48,10 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(core)
 add_subdirectory(app)
-include(cmake/Install.cmake)
+# The sanitized build is for running tests, never for installing.
+if(NOT GIMBAL_SANITIZE)
+  include(cmake/Install.cmake)
+endif()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)

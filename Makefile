@@ -138,7 +138,7 @@ SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_aft
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 sanitize: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS)
-	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web|install" \
+	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web" \
 	  --output-junit ctest-junit.xml
 	cc -shared -fPIC -o $(ASAN_DIR)/keep_modules.so tests/sanitize/keep_modules.c
 	cd $(ASAN_DIR) && rm -rf window-smoke && mkdir window-smoke && \

@@ -3,8 +3,8 @@
 #   gl   a headless GL context (OSMesa or EGL, llvmpipe);
 #   x11  an X server (each such test starts Xvfb through xvfb-run);
 #   web  the browser's page (make web) in headless Chromium;
-#   install  `cmake --install` and the .deb, run and validated (not sanitized: they test
-#            the packaging, and the program they run is the one the gl tests run).
+#   install  `cmake --install` and the .deb, run and validated (not in the sanitized build,
+#            which installs nothing: they test the packaging, not the program's memory).
 include(GoogleTest)
 
 # gimbal_gtest(<target> <label> SOURCES ... LIBS ...): a GoogleTest executable whose tests
@@ -33,4 +33,6 @@ add_subdirectory(window)
 add_subdirectory(hostile)
 add_subdirectory(web)
 add_subdirectory(architecture)
-add_subdirectory(install)
+if(NOT GIMBAL_SANITIZE)  # no install rules there (CMakeLists.txt)
+  add_subdirectory(install)
+endif()
