@@ -31,6 +31,12 @@ EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
   return out;
 }
 
+Eigen::Matrix3d rateMatrix(const EulerSequence& seq, const Eigen::Vector3d& angles) {
+  Eigen::Matrix3d axes = gimbalAxes(seq, angles).axes;  // intrinsic order
+  if (!seq.intrinsic) axes.col(0).swap(axes.col(2));
+  return eulerToMatrix(seq, angles).transpose() * axes;
+}
+
 EulerParams integrateExact(const EulerParams& q, const Eigen::Vector3d& omegaBody, double h) {
   // exp(ωh/2) is the turn by |ω|h about ω (§4).
   const double angle = scaledNorm(omegaBody) * h;

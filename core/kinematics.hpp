@@ -23,6 +23,11 @@ struct EulerRates {
 EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
                       const Eigen::Vector3d& omegaBody, double tolerance = 1e-12);
 
+// The rate matrix (§4): body ω = E·(α̇, β̇, γ̇), rates in the order written, E = Rᵀ·[a1 a2 a3]
+// with the axes' columns in the written order. det E = ±cos β (Tait–Bryan) or ±sin β
+// (proper Euler); eulerRates applies E⁻¹, whose entries grow as 1/det E near lock.
+Eigen::Matrix3d rateMatrix(const EulerSequence& seq, const Eigen::Vector3d& angles);
+
 // Exact step for constant body ω over h: q ⊗ exp(ωh/2).
 EulerParams integrateExact(const EulerParams& q, const Eigen::Vector3d& omegaBody, double h);
 // Classic RK4 on eq. 9, then renormalised.

@@ -17,8 +17,8 @@ namespace {
 
 // Symbols the panels use beyond basic Latin; the whole Greek block is included so panel
 // code may use any letter. U+0307 is the combining dot of α̇ (a rate), drawn over the
-// letter before it; ′ ″ ‴ name the step-through's moved axes (x′, y″).
-constexpr const char* kExtraGlyphs = u8"°±−×·²³√≈≤≥⊗←→↑↓ᵀ‖∞₀̇′″‴";
+// letter before it; ′ ″ ‴ name the step-through's moved axes (x′, y″), ⁻ with ¹ an inverse.
+constexpr const char* kExtraGlyphs = u8"°±−×·²³√≈≤≥⊗←→↑↓ᵀ‖∞₀⁻̇′″‴";
 // Beyond ImGui's default Latin-1: Latin Extended-A (Polish, Czech, Turkish, ... in a teacher's
 // lesson file) and Greek.
 const ImWchar kMoreLetters[] = {0x0100, 0x017F, 0x0386, 0x03CE, 0};

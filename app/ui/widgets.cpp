@@ -95,6 +95,24 @@ void wrapped(const ImVec4& color, const char* format, ...) {
   ImGui::PopStyleColor();
 }
 
+void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
+                 const std::function<ImVec4(Eigen::Index, Eigen::Index)>& color) {
+  if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
+                         ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
+                             ImGuiTableFlags_NoHostExtendX)) {
+    return;
+  }
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    ImGui::TableNextRow();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      ImGui::TableNextColumn();
+      ImGui::TextColored(color ? color(r, c) : ImVec4(1, 1, 1, 1), "% .*f", decimals,
+                         printable(m(r, c), decimals));
+    }
+  }
+  ImGui::EndTable();
+}
+
 void textWithBars(const std::string& text) {
   static const std::string kMacron = "\u0304";
   std::string plain;

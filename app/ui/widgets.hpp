@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include <Eigen/Core>
 #include <functional>
 #include <initializer_list>
 #include <map>
@@ -61,6 +62,11 @@ class Transcript {
   std::string text_;
   Transcript* outer_;
 };
+
+// A matrix as a bordered table of numbers with `decimals` decimals, each entry in the colour
+// `color` gives it (white when there is none).
+void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
+                 const std::function<ImVec4(Eigen::Index, Eigen::Index)>& color = nullptr);
 
 // A line of text whose combining macrons (U+0304, as in "Q̄") are drawn as bars over the
 // letters before them, above a capital's top: the font's own macron, made for lower case,

@@ -117,3 +117,33 @@ TEST(Integration, ExactStepComposesAndRk4ConvergesAtFourthOrder) {
 
 }  // namespace
 }  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// The rate matrix: E maps the Euler rates back to the body rates for all 24 strings, its
+// determinant is the gimbal axes' up to the written order's sign, and for Z-Y-X its inverse
+// is the notes' α̇ = (q sγ + r cγ)/cβ, β̇ = q cγ − r sγ, γ̇ = p + (q sγ + r cγ) tan β.
+TEST(RateMatrix, MapsTheEulerRatesBackToTheBodyRates) {
+  const Eigen::Vector3d angles(deg2rad(35), deg2rad(50), deg2rad(-20));
+  const Eigen::Vector3d omega(0.3, -0.8, 1.1);
+  for (const std::string& name : EulerSequence::allNames()) {
+    const EulerSequence seq = *EulerSequence::parse(name);
+    const Eigen::Matrix3d E = rateMatrix(seq, angles);
+    const EulerRates rates = eulerRates(seq, angles, omega);
+    ASSERT_FALSE(rates.singular) << name;
+    EXPECT_LT((E * rates.rates - omega).norm(), 1e-12) << name;
+    EXPECT_NEAR(std::abs(E.determinant()), std::abs(gimbalAxes(seq, angles).det), 1e-12) << name;
+  }
+  const double b = deg2rad(50), g = deg2rad(-20);
+  const double p = omega[0], q = omega[1], r = omega[2];
+  const Eigen::Vector3d notes((q * std::sin(g) + r * std::cos(g)) / std::cos(b),
+                              q * std::cos(g) - r * std::sin(g),
+                              p + (q * std::sin(g) + r * std::cos(g)) * std::tan(b));
+  const Eigen::Matrix3d E = rateMatrix(*EulerSequence::parse("ZYX"), angles);
+  EXPECT_LT((E.inverse() * omega - notes).norm(), 1e-12);
+  EXPECT_NEAR(E.determinant(), -std::cos(b), 1e-12);  // −cos β for Z-Y-X
+}
+
+}  // namespace
+}  // namespace gimbal

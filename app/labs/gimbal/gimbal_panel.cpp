@@ -58,23 +58,6 @@ void composition(const GimbalModel& model) {
   if (model.passive) ImGui::TextColored(kDim, "(that is ε of R; C = Rᵀ has its conjugate)");
 }
 
-// A matrix as a table of numbers with `decimals` decimals.
-void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals) {
-  if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
-                         ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
-                             ImGuiTableFlags_NoHostExtendX)) {
-    return;
-  }
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    ImGui::TableNextRow();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) {
-      ImGui::TableNextColumn();
-      ImGui::Text("% .*f", decimals, printable(m(r, c), decimals));
-    }
-  }
-  ImGui::EndTable();
-}
-
 // The factors of the turns made so far, in the order they multiply (the later turn on the
 // right for intrinsic sequences, on the left for extrinsic ones), joined by `times`:
 // "Rz(α)·Ry(β)" with symbols, "Rz(30.0°)·Ry(8.0°)" with the angles turned.
@@ -215,21 +198,9 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
                                   : "active R   (v_world = R v_body)");
   // At lock, the singular form: the entries fixed by the lock (magenta) and those that
   // carry only the determined combination (cyan).
-  if (ImGui::BeginTable("matrix", 3,
-                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
-                            ImGuiTableFlags_NoHostExtendX)) {
-    for (int r = 0; r < 3; ++r) {
-      ImGui::TableNextRow();
-      for (int c = 0; c < 3; ++c) {
-        ImGui::TableNextColumn();
-        const ImVec4 color = !legend                   ? ImVec4(1, 1, 1, 1)
-                             : model.fixedByLock(r, c) ? kPinned
-                                                       : kCarrier;
-        ImGui::TextColored(color, "% .4f", printable(model.shown(r, c)));
-      }
-    }
-    ImGui::EndTable();
-  }
+  numberTable("matrix", model.shown, 4, [&](Eigen::Index r, Eigen::Index c) {
+    return !legend ? ImVec4(1, 1, 1, 1) : model.fixedByLock(r, c) ? kPinned : kCarrier;
+  });
   if (legend) {
     ImGui::TextColored(kPinned, "magenta: fixed by the lock");
     // Which combination the cyan entries carry is what "what is determined" asks.

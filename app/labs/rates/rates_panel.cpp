@@ -47,6 +47,38 @@ void ratesLine(const RateSample& sample) {
               printable(r[1], 1), printable(r[2], 1));
 }
 
+// The rate matrix at the reference's attitude (core rateMatrix): body ω = E·(α̇, β̇, γ̇),
+// its determinant, and E⁻¹, which the Euler rates are, with the entries that carry
+// 1/det E in the warning colours once they pass 2 and 10.
+void rateMatrixSection(const RatesState& state, const RateSample& sample, Readouts hidden) {
+  ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::CollapsingHeader("the rate matrix: ω = E·(dα/dt, dβ/dt, dγ/dt)")) return;
+  const Eigen::Matrix3d E = rateMatrix(state.sequence, sample.referenceEuler.angles);
+  const double det = E.determinant();
+  numberTable("E", E, 4);
+  // ±cos β (Tait–Bryan) or ±sin β (proper Euler), the sign the sequence's.
+  const bool proper = state.sequence.isProperEuler();
+  const double beta = sample.referenceEuler.angles[1];
+  const double trig = proper ? std::sin(beta) : std::cos(beta);
+  const char* sign = std::abs(trig) < 1e-12 || det * trig > 0 ? "" : "−";
+  ImGui::Text("det E = %.4f = %s%s β", printable(det), sign, proper ? "sin" : "cos");
+  if (hidden & kLockFactor) {
+    hiddenUntilRevealed("E⁻¹, the Euler rates' matrix");
+    return;
+  }
+  if (sample.referenceAtLock()) {
+    ImGui::TextColored(kPinned, "det E = 0: E has no inverse, the Euler rates do not exist");
+    return;
+  }
+  ImGui::Text("(dα/dt, dβ/dt, dγ/dt) = E⁻¹·ω, E⁻¹ =");
+  const Eigen::Matrix3d inverse = E.inverse();
+  numberTable("E inverse", inverse, 2, [&](Eigen::Index r, Eigen::Index c) {
+    const double size = std::abs(inverse(r, c));
+    return size > 10 ? kBad : size > 2 ? kWarn : ImVec4(1, 1, 1, 1);
+  });
+  wrapped(kDim, "entries with 1/det E in them grow without bound near lock (coloured past 2, then 10)");
+}
+
 void errorText(const char* what, double deg, const ImVec4& color) {
   ImGui::TextColored(color, "%s", what);
   ImGui::SameLine();
@@ -83,6 +115,7 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
                        state.sequence.isProperEuler() ? "sin" : "cos", factor, distance);
   }
   ratesLine(sample);
+  rateMatrixSection(state, sample, hidden);
   ImGui::Text("|dq/dt| = %.4f /s = |ω|/2, bounded",
               quaternionRate(sample.reference, comparisonOf(state).omega).norm());
   if (hidden & kErrors) {
