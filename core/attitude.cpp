@@ -48,6 +48,24 @@ double lyapunovRate(const AttitudeController& c, const AttitudeState& s) {
   return -s.omega.dot(c.Kd * s.omega);
 }
 
+LyapunovTerms lyapunovTerms(const RigidBody& body, const AttitudeController& c,
+                            const AttitudeState& s) {
+  const EulerParams qe = errorQuaternion(s.q, c.desired);
+  const double target = targetEta(c, qe);
+  const Eigen::Vector3d& w = s.omega;
+  const Eigen::Vector3d u = c.torque(s);
+  const Eigen::Vector3d gyro = w.cross(body.inertia * w);
+  const Eigen::Vector4d qeRate = quaternionRate(qe, w);  // (ε̇_e, η̇_e)
+  LyapunovTerms t;
+  t.kineticRate = w.dot(u - gyro);
+  t.gyroscopic = w.dot(gyro);
+  t.powerOfU = w.dot(u);
+  t.damping = -w.dot(c.Kd * w);
+  t.stiffnessWork = -c.k * target * w.dot(qe.eps);
+  t.potentialRate = 2.0 * c.k * (qe.eps.dot(qeRate.head<3>()) + (qe.eta - target) * qeRate[3]);
+  return t;
+}
+
 AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
                            const AttitudeState& s, double h) {
   const StateDerivative k1 = derivative(body, c, s);

@@ -40,6 +40,23 @@ double targetEta(const AttitudeController& c, const EulerParams& qe);
 double lyapunov(const RigidBody& body, const AttitudeController& c, const AttitudeState& s);
 double lyapunovRate(const AttitudeController& c, const AttitudeState& s);
 
+// dV/dt term by term (§5, stability), each from its own formula so that the cancellation
+// shows in the numbers: V̇ = ωᵀIω̇ + 2k[ε_eᵀε̇_e + (η_e − s)η̇_e] with s = targetEta, where
+// ωᵀIω̇ = ωᵀu − ωᵀ(ω×Iω), the gyroscopic term is 0 (ω×Iω ⊥ ω), and the error kinematics
+// (eq. 9 for q_e, the desired attitude fixed) make the bracket ½·s·ωᵀε_e; u's −k·s·ε_e
+// cancels it, leaving −ωᵀK_dω.
+struct LyapunovTerms {
+  double kineticRate;    // ωᵀIω̇
+  double gyroscopic;     // ωᵀ(ω×Iω), 0 to rounding
+  double powerOfU;       // ωᵀu
+  double damping;        // −ωᵀK_dω
+  double stiffnessWork;  // −k·s·ωᵀε_e, u's other part: powerOfU = damping + stiffnessWork
+  double potentialRate;  // 2k[ε_eᵀε̇_e + (η_e − s)η̇_e] = k·s·ωᵀε_e
+  double total() const { return kineticRate + potentialRate; }
+};
+LyapunovTerms lyapunovTerms(const RigidBody& body, const AttitudeController& c,
+                            const AttitudeState& s);
+
 // Plant I ω̇ + ω×Iω = u with eq. 9, integrated by RK4 on the full state.
 AttitudeState stepAttitude(const RigidBody& body, const AttitudeController& c,
                            const AttitudeState& s, double h);

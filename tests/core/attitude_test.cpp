@@ -241,3 +241,51 @@ TEST(AttitudePlant, TorqueFreeSamplesKeepEnergyAndWorldMomentum) {
 
 }  // namespace
 }  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// dV/dt term by term: each term from its own formula, for both laws at random states; the
+// gyroscopic term vanishes, the potential's rate is k·s·ωᵀε_e, u's stiffness part cancels
+// it, the sum is −ωᵀK_dω, and a finite difference of V along the motion agrees.
+TEST(LyapunovTerms, TheStiffnessCancelsLeavingTheDamping) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  RigidBody body;
+  body.inertia = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();
+  for (const bool signEta : {false, true}) {
+    AttitudeController c;
+    c.k = 1.5;
+    c.Kd = Eigen::Vector3d(2.0, 0.5, 1.0).asDiagonal();
+    c.useSignEta = signEta;
+    c.desired = EulerParams::fromAxisAngle(Eigen::Vector3d(0.2, 1, 0.3), 0.7);
+    for (int i = 0; i < 50; ++i) {
+      AttitudeState s;
+      s.q = EulerParams::fromAxisAngle(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)),
+                                       3.0 * unit(rng));
+      s.omega = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      const LyapunovTerms t = lyapunovTerms(body, c, s);
+      const EulerParams qe = errorQuaternion(s.q, c.desired);
+      const double target = targetEta(c, qe);
+      EXPECT_NEAR(t.gyroscopic, 0.0, 1e-14);
+      EXPECT_NEAR(t.potentialRate, c.k * target * s.omega.dot(qe.eps), 1e-13);
+      EXPECT_NEAR(t.powerOfU, t.damping + t.stiffnessWork, 1e-13);
+      EXPECT_NEAR(t.potentialRate + t.stiffnessWork, 0.0, 1e-13);
+      EXPECT_NEAR(t.total(), lyapunovRate(c, s), 1e-12);
+      // Along the motion, V changes at that rate (RK4 steps of 1e-5 s each way; unless the
+      // sign law's target flips between them).
+      const double h = 1e-5;
+      const AttitudeState ahead = stepAttitude(body, c, s, h);
+      const AttitudeState behind = stepAttitude(body, c, s, -h);
+      if (targetEta(c, errorQuaternion(ahead.q, c.desired)) != target ||
+          targetEta(c, errorQuaternion(behind.q, c.desired)) != target) {
+        continue;
+      }
+      const double difference = (lyapunov(body, c, ahead) - lyapunov(body, c, behind)) / (2 * h);
+      EXPECT_NEAR(difference, t.total(), 1e-7);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gimbal

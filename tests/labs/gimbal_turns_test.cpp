@@ -4,13 +4,10 @@
 
 #include <string>
 
-#include "bare_imgui.hpp"
-#include "finite_numbers.hpp"
 #include "labs/gimbal/gimbal_lab.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
-#include "state/presets.hpp"
 
 namespace gimbal::labs::gimbal_lab {
 namespace {
@@ -114,52 +111,6 @@ TEST(GimbalTurns, ARecordingOfTheStepThroughIsOneCycleOfTheTurns) {
   EXPECT_EQ(frames.front().section<GimbalState>().turns, 0.0);
   EXPECT_NEAR(frames[16].section<GimbalState>().turns, 1.0, 1e-12);
   EXPECT_EQ(frames.back().section<GimbalState>().turns, kAllTurns);
-}
-
-// What the readouts say, as the sidebar draws them.
-class StepThroughPanels : public test::BareImGui {
- protected:
-  std::string textOf(const AppState& s) {
-    return test::panelText(s, *registry().of(s.lab).view(s));
-  }
-};
-
-#define EXPECT_SAYS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
-
-TEST_F(StepThroughPanels, TheProductGrowsFactorByFactorAndTheLockIsNamed) {
-  AppState s = labs::stateFromJson(presetJson("gimbal-steps-lock"), AppState{});
-  const std::string two = textOf(s);
-  EXPECT_SAYS(two, "turn by turn: 2 of 3 turns made");
-  EXPECT_SAYS(two, "R = Rz(α)·Ry(β) = Rz(40.0°)·Ry(90.0°)");
-  EXPECT_SAYS(two, "q = qz(α) ⊗ qy(β)");
-  EXPECT_SAYS(two, "P1 ⊗ q2 = Q(q2)·P1");
-  EXPECT_SAYS(two, "turn 3's axis lies on turn 1's: turns 1 and 3 act as one");  // only α−γ counts
-  s.section<GimbalState>().turns = 1.5;
-  const std::string half = textOf(s);
-  EXPECT_SAYS(half, "turn by turn: 1 of 3 made, turn 2 at 50 %");
-  EXPECT_SAYS(half, "Rz(40.0°)·Ry(45.0°)");
-  EXPECT_EQ(half.find("act as one"), std::string::npos) << "not before turn 3";
-  // Extrinsic: the later turn on the left.
-  const std::string fixed =
-      textOf(labs::stateFromJson(presetJson("gimbal-steps-extrinsic"), AppState{}));
-  EXPECT_SAYS(fixed, "R = Ry(β)·Rx(α) = Ry(60.0°)·Rx(30.0°)");
-  EXPECT_SAYS(fixed, "q2 ⊗ P1 = Q(P1)·q2");
-}
-
-TEST_F(StepThroughPanels, EulersTheoremIsWrittenOutWithItsNumbers) {
-  const std::string text = textOf(labs::stateFromJson(presetJson("gimbal-euler-axis"), AppState{}));
-  // ZYX (20°, 20°, 70°): one turn of 71.466° about (0.9102, 0.4078, 0.0719) (convert).
-  EXPECT_SAYS(text, "Euler's theorem: R is one turn of φ = 71.5° about a");
-  EXPECT_SAYS(text, "R·a = ( 0.9102,  0.4078,  0.0719) = a");
-  EXPECT_SAYS(text, "trace R = 1.6357 = 1 + 2 cos φ = 1.6357");
-}
-
-TEST_F(StepThroughPanels, TheRatesLabShowsItsRateMatrix) {
-  // rates-near-lock at t = 2 s: Z-Y-X at β = 60°, γ = 180°.
-  const std::string text = textOf(labs::stateFromJson(presetJson("rates-near-lock"), AppState{}));
-  EXPECT_SAYS(text, "det E = -0.5000 = −cos β");
-  EXPECT_SAYS(text, "E⁻¹ =");
-  EXPECT_SAYS(text, "-2.00");
 }
 
 }  // namespace

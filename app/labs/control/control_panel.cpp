@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/attitude.hpp"
 #include "labs/control/control_state.hpp"
 #include "ui/plot.hpp"
 
@@ -97,6 +98,34 @@ void axisSliders(const char* label, const char* name, Eigen::Vector3d& axis, Wid
   if (edited.norm() > 0.0) axis = edited;
 }
 
+// dV/dt written out term by term with the live numbers (core lyapunovTerms), and LaSalle's
+// conclusion (docs/math.md §5, stability).
+void lyapunovDerivation(const ControlModel& m) {
+  ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::CollapsingHeader("why V falls: dV/dt term by term")) return;
+  const ControlRun& run = *m.run;
+  const AttitudeState& state = m.now().state;
+  const LyapunovTerms t = lyapunovTerms(bodyOf(m.state), run.controller, state);
+  // s: the equilibrium η_e the law steers to, 1 for the plain law.
+  const double s = targetEta(run.controller, errorQuaternion(state.q, run.controller.desired));
+  // d/dt rather than a dot: ImGui draws a combining dot at one height, over ω like an accent.
+  // Wrapped between terms, so that no row is wider than the sidebar at any font scale.
+  const ImVec4 white(1, 1, 1, 1);
+  wrapped(white,
+          "dV/dt = ωᵀI dω/dt + 2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt], s = %+.0f, the η_e the law "
+          "steers to",
+          s);
+  wrapped(white, "ωᵀI dω/dt = ωᵀu − ωᵀ(ω×Iω) = %.3g − %.1g", t.powerOfU, std::abs(t.gyroscopic));
+  wrapped(white, "ωᵀu = −ωᵀK_dω − k·s·ωᵀε_e = %.3g + %.3g", t.damping + 0.0, t.stiffnessWork + 0.0);
+  wrapped(white, "2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt] = k·s·ωᵀε_e = %.3g", t.potentialRate + 0.0);
+  wrapped(white, "sum: the k·s·ωᵀε_e cancel, dV/dt = −ωᵀK_dω = %.3g", t.total() + 0.0);
+  wrapped(kDim,
+          "dV/dt = 0 only where ω = 0. LaSalle: the motion tends to the largest invariant set "
+          "in {dV/dt = 0}; staying there keeps ω = 0 for all time, so dω/dt = 0 and u = 0, hence "
+          "k·ε_e = 0: "
+          "ε_e = 0, η_e = ±1, the desired attitude (both signs are the same attitude).");
+}
+
 }  // namespace
 
 void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
@@ -113,6 +142,7 @@ void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
   // + 0.0: at rest −ωᵀK_dω is −0, printed as 0.
   ImGui::Text("dV/dt = −ωᵀK_dω = %.3g   (ΔV/Δt %.3g)", now.Vdot + 0.0, run.VdotDifference[i]);
   ImGui::TextColored(kDim, "ΔV/Δt and −ωᵀK_dω differ by %.1e at most", run.largestVdotGap);
+  lyapunovDerivation(m);
   if (hidden & kWholeTurn) {
     // Which way round is the question: the angle still to go answers it.
     ImGui::Text("turned %.1f°", run.turnedDeg[i]);
