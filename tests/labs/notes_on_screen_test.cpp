@@ -71,5 +71,35 @@ TEST_F(NotesOnScreen, TheLyapunovDerivativeCancelsInTheNumbers) {
   EXPECT_SAYS(text, "LaSalle");
 }
 
+TEST_F(NotesOnScreen, ActiveAndPassiveSideBySide) {
+  AppState s;
+  s.lab = "gimbal";
+  GimbalState& g = s.section<GimbalState>();
+  g.alphaDeg = 40;
+  g.betaDeg = 60;
+  g.gammaDeg = 30;
+  EXPECT_EQ(textOf(s).find("4ηε from C"), std::string::npos) << "only with the passive form";
+  g.passive = true;
+  const std::string text = textOf(s);
+  // ε = (0.0454, 0.5305, 0.1645, 0.8303): r23 = 2(ε2ε3 − ηε1) = 0.099, c23 = 2(ε2ε3 + ηε1)
+  // = 0.250; 4ηε = (0.151, 1.762, 0.546) read either way.
+  EXPECT_SAYS(text, "r23 = 2(ε2ε3 − ηε1)");
+  EXPECT_SAYS(text, "0.099, c23 = 2(ε2ε3 + ηε1) = 0.250");
+  const std::string both = "(0.151, 1.762, 0.546)";
+  const std::size_t first = text.find(both);
+  ASSERT_NE(first, std::string::npos) << text;
+  EXPECT_NE(text.find(both, first + 1), std::string::npos) << "from R and from C alike";
+  EXPECT_SAYS(text, "4ηε from C: (c23 − c32, c31 − c13, c12 − c21)");
+  EXPECT_EQ(text.find("a half turn"), std::string::npos);
+  // A half turn about z: η = 0, eq. 6's |εi| and the ε3 branch.
+  g.alphaDeg = 180;
+  g.betaDeg = 0;
+  g.gammaDeg = 0;
+  const std::string half = textOf(s);
+  EXPECT_SAYS(half, "a half turn: η = 0");
+  EXPECT_SAYS(half, "(0.000, 0.000, 1.000)");
+  EXPECT_SAYS(half, "takes branch ε3");
+}
+
 }  // namespace
 }  // namespace gimbal::labs

@@ -110,15 +110,15 @@ void lyapunovDerivation(const ControlModel& m) {
   const double s = targetEta(run.controller, errorQuaternion(state.q, run.controller.desired));
   // d/dt rather than a dot: ImGui draws a combining dot at one height, over ω like an accent.
   // Wrapped between terms, so that no row is wider than the sidebar at any font scale.
-  const ImVec4 white(1, 1, 1, 1);
-  wrapped(white,
+  wrapped(kWhite,
           "dV/dt = ωᵀI dω/dt + 2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt], s = %+.0f, the η_e the law "
           "steers to",
           s);
-  wrapped(white, "ωᵀI dω/dt = ωᵀu − ωᵀ(ω×Iω) = %.3g − %.1g", t.powerOfU, std::abs(t.gyroscopic));
-  wrapped(white, "ωᵀu = −ωᵀK_dω − k·s·ωᵀε_e = %.3g + %.3g", t.damping + 0.0, t.stiffnessWork + 0.0);
-  wrapped(white, "2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt] = k·s·ωᵀε_e = %.3g", t.potentialRate + 0.0);
-  wrapped(white, "sum: the k·s·ωᵀε_e cancel, dV/dt = −ωᵀK_dω = %.3g", t.total() + 0.0);
+  wrapped(kWhite, "ωᵀI dω/dt = ωᵀu − ωᵀ(ω×Iω) = %.3g − %.1g", t.powerOfU, std::abs(t.gyroscopic));
+  wrapped(kWhite, "ωᵀu = −ωᵀK_dω − k·s·ωᵀε_e = %.3g + %.3g", t.damping + 0.0,
+          t.stiffnessWork + 0.0);
+  wrapped(kWhite, "2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt] = k·s·ωᵀε_e = %.3g", t.potentialRate + 0.0);
+  wrapped(kWhite, "sum: the k·s·ωᵀε_e cancel, dV/dt = −ωᵀK_dω = %.3g", t.total() + 0.0);
   wrapped(kDim,
           "dV/dt = 0 only where ω = 0. LaSalle: the motion tends to the largest invariant set "
           "in {dV/dt = 0}; staying there keeps ω = 0 for all time, so dω/dt = 0 and u = 0, hence "

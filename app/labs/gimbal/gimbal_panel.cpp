@@ -17,6 +17,8 @@ using namespace gimbal::ui;
 
 namespace {
 
+const ImVec4 kPlainText{1.0f, 1.0f, 1.0f, 1.0f};
+
 // The other regular solution of the inverse problem (docs/math.md §1), in canonical
 // ranges; at lock there is a whole family instead.
 void secondSolution(const GimbalModel& model) {
@@ -153,6 +155,47 @@ void eulerTheorem(const GimbalModel& model) {
   ImGui::Separator();
 }
 
+// Active and passive side by side (docs/math.md, conventions, and §3's passive version):
+// R and C = Rᵀ, the entry of each whose η term flips sign between the two notes, the
+// differences each notes' trace formula reads (indices swapped, the same numbers), and at a
+// half turn (η = 0) eq. 6's reading and the branch the robust extraction takes.
+void activeAndPassive(const GimbalModel& model) {
+  const Eigen::Matrix3d& R = model.R;
+  const Eigen::Matrix3d C = R.transpose();
+  const RobustExtraction& ex = model.extraction;  // of C, shown
+  const Eigen::Vector3d& e = ex.params.eps;
+  const double eta = ex.params.eta;
+  ImGui::BeginGroup();
+  ImGui::Text("active R");
+  numberTable("R beside C", R, 3);
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::Text("passive C = Rᵀ");
+  numberTable("C beside R", C, 3);
+  ImGui::EndGroup();
+  wrapped(kDim,
+          "the η terms change sign between the notes: r23 = 2(ε2ε3 − ηε1) = %.3f, c23 = "
+          "2(ε2ε3 + ηε1) = %.3f",
+          printable(R(1, 2), 3), printable(C(1, 2), 3));
+  const Eigen::Vector3d fromR(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  const Eigen::Vector3d fromC(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0));
+  wrapped(kPlainText, "4ηε from R: (r32 − r23, r13 − r31, r21 − r12) = (%.3f, %.3f, %.3f)",
+          printable(fromR[0], 3), printable(fromR[1], 3), printable(fromR[2], 3));
+  wrapped(kPlainText, "4ηε from C: (c23 − c32, c31 − c13, c12 − c21) = (%.3f, %.3f, %.3f)",
+          printable(fromC[0], 3), printable(fromC[1], 3), printable(fromC[2], 3));
+  if (std::abs(eta) > 1e-9) return;
+  // A half turn: the differences vanish and the trace formulas would divide by η = 0.
+  wrapped(kWarn,
+          "a half turn: η = 0, so C = −1 + 2εεᵀ (eq. 6) and |εi| = √(½(Cii + 1)) = (%.3f, %.3f, "
+          "%.3f); the robust extraction takes branch ε%d and reads the signs off the "
+          "off-diagonal entries: ε = (%.3f, %.3f, %.3f, %.3f)",
+          std::sqrt(std::max(0.0, 0.5 * (C(0, 0) + 1))),
+          std::sqrt(std::max(0.0, 0.5 * (C(1, 1) + 1))),
+          std::sqrt(std::max(0.0, 0.5 * (C(2, 2) + 1))), static_cast<int>(ex.branch) + 1,
+          printable(e[0], 3), printable(e[1], 3), printable(e[2], 3), printable(eta, 3));
+}
+
 }  // namespace
 
 namespace {
@@ -213,6 +256,7 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
   } else if (locked) {
     hiddenUntilRevealed("which entries the lock fixes");
   }
+  if (model.passive) activeAndPassive(model);
   ImGui::Separator();
 
   if (hidden & kEulerParams) {
