@@ -20,14 +20,29 @@ EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
                       const Eigen::Vector3d& omegaBody, double tolerance) {
   const GimbalAxes g = gimbalAxes(seq, angles);
   EulerRates out;
+  // α̇ a1 + β̇ a2 + γ̇ a3 = ω_world = R ω_body (§1); the axes are in intrinsic order.
+  const Eigen::Vector3d omegaWorld = eulerToMatrix(seq, angles) * omegaBody;
+  out.middle = g.axes.col(1).dot(omegaWorld);
   if (std::abs(g.det) < tolerance) {
     out.singular = true;
     return out;
   }
-  // α̇ a1 + β̇ a2 + γ̇ a3 = ω_world = R ω_body (§1); the axes are in intrinsic order.
-  const Eigen::Vector3d omegaWorld = eulerToMatrix(seq, angles) * omegaBody;
   const Eigen::Vector3d r = g.axes.partialPivLu().solve(omegaWorld);
   out.rates = seq.intrinsic ? r : Eigen::Vector3d(r[2], r[1], r[0]);
+  return out;
+}
+
+AxisAngleRates axisAngleRates(const Eigen::Vector3d& axis, double angle,
+                              const Eigen::Vector3d& omegaBody, double tolerance) {
+  AxisAngleRates out;
+  const double half = std::sin(angle / 2);
+  if (std::abs(half) < tolerance) {
+    out.singular = true;
+    return out;
+  }
+  const Eigen::Matrix3d across = skew(axis);
+  out.axisRate = 0.5 * (across - std::cos(angle / 2) / half * across * across) * omegaBody;
+  out.angleRate = axis.dot(omegaBody);
   return out;
 }
 

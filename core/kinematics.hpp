@@ -15,6 +15,9 @@ Eigen::Vector4d quaternionRate(const EulerParams& q, const Eigen::Vector3d& omeg
 struct EulerRates {
   Eigen::Vector3d rates = Eigen::Vector3d::Zero();  // α̇, β̇, γ̇ in rad/s, when regular
   bool singular = false;  // at lock the rates do not exist; `rates` is then zero
+  // β̇ alone exists at lock too: a2 is perpendicular to a1 and a3 always, so β̇ = a2ᵀ·Rω
+  // (q cγ − r sγ for Z-Y-X); only α̇ and γ̇ separately are lost.
+  double middle = 0.0;
 };
 // Euler-angle rates from body ω for any sequence: solves
 // α̇ a1 + β̇ a2 + γ̇ a3 = R ω_body (§1, §4). For ZYX this is α̇ = (q sγ + r cγ)/cβ, ...
@@ -22,6 +25,18 @@ struct EulerRates {
 // `angles` and `rates` are in the order the sequence is written (extrinsic too).
 EulerRates eulerRates(const EulerSequence& seq, const Eigen::Vector3d& angles,
                       const Eigen::Vector3d& omegaBody, double tolerance = 1e-12);
+
+// Axis–angle rates (§4; the second lecture notes' reason for Euler parameters): for the turn
+// φ about the unit axis a, with body ω, ȧ = ½[a× − cot(φ/2) a×a×]ω and φ̇ = aᵀω. Singular
+// where sin(φ/2) = 0 (φ = 0, 2π, ...): there the axis is undefined and cot(φ/2) unbounded;
+// `singular` within `tolerance` of it, the rates then zero.
+struct AxisAngleRates {
+  Eigen::Vector3d axisRate = Eigen::Vector3d::Zero();
+  double angleRate = 0.0;
+  bool singular = false;
+};
+AxisAngleRates axisAngleRates(const Eigen::Vector3d& axis, double angle,
+                              const Eigen::Vector3d& omegaBody, double tolerance = 1e-12);
 
 // The rate matrix (§4): body ω = E·(α̇, β̇, γ̇), rates in the order written, E = Rᵀ·[a1 a2 a3]
 // with the axes' columns in the written order. det E = ±cos β (Tait–Bryan) or ±sin β

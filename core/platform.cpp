@@ -77,6 +77,7 @@ void PlatformSimulation::measure() {
   s.threeLocked = three.gimbalLock;
   const EulerRates threeRates = eulerRates(kThreeGimbalOrder, s.three, s.omega);
   s.threeRates = threeRates.singular ? std::nullopt : std::optional(threeRates.rates);
+  s.threeMiddleRate = threeRates.middle;
 
   // The three gimbals inside the outer roll: azimuth, inner roll, pitch.
   const Eigen::Vector3d previous(s.four[3], s.four[2], s.four[1]);

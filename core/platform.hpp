@@ -65,6 +65,7 @@ struct PlatformSample {
   // none at lock; the middle angle's distance from 0 in [0, π/2] (what the lamps watch).
   Eigen::Vector3d three = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> threeRates;
+  double threeMiddleRate = 0.0;  // the middle gimbal's rate, which exists at lock too
   double middle = 0.0;
   bool threeLocked = false;
 

@@ -23,6 +23,23 @@ std::optional<Eigen::Vector3d> eulerRk4Step(const EulerSequence& seq, const Eige
   return Eigen::Vector3d(a + h / 6 * (k[0] + 2 * k[1] + 2 * k[2] + k[3]));
 }
 
+// Classic RK4 on the axis–angle rates, the axis renormalised after the step; none when a
+// stage lands on sin(φ/2) = 0.
+std::optional<Eigen::Vector4d> axisAngleRk4Step(const Eigen::Vector4d& x,
+                                                const Eigen::Vector3d& omega, double h) {
+  constexpr double kOffset[4] = {0.0, 0.5, 0.5, 1.0};
+  Eigen::Vector4d k[4];
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector4d y = i == 0 ? x : Eigen::Vector4d(x + kOffset[i] * h * k[i - 1]);
+    const AxisAngleRates r = axisAngleRates(y.head<3>(), y[3], omega);
+    if (r.singular) return std::nullopt;
+    k[i] << r.axisRate, r.angleRate;
+  }
+  Eigen::Vector4d next = x + h / 6 * (k[0] + 2 * k[1] + 2 * k[2] + k[3]);
+  next.head<3>().normalize();
+  return next;
+}
+
 double angleBetweenDeg(const EulerParams& q, const EulerParams& reference) {
   return rad2deg(errorQuaternion(q, reference).toAxisAngle().angle);
 }
@@ -33,7 +50,9 @@ RateStepper::RateStepper(const RateComparison& settings)
     : settings_(settings),
       reference_(fromEuler(settings.sequence, settings.startAngles)),
       rk4_(reference_),
-      euler_(settings.startAngles) {}
+      euler_(settings.startAngles),
+      axis_(reference_.toAxisAngle().axis),
+      angle_(reference_.toAxisAngle().angle) {}
 
 void RateStepper::step() {
   const Eigen::Vector3d& w = settings_.omega;
@@ -41,11 +60,22 @@ void RateStepper::step() {
   reference_ = integrateExact(reference_, w, h);
   rk4_ = integrateRK4(rk4_, w, h);
   ++n_;
-  if (eulerFailedAt_) return;
-  if (const auto next = eulerRk4Step(settings_.sequence, euler_, w, h)) {
-    euler_ = *next;
-  } else {
-    eulerFailedAt_ = n_;
+  if (!eulerFailedAt_) {
+    if (const auto next = eulerRk4Step(settings_.sequence, euler_, w, h)) {
+      euler_ = *next;
+    } else {
+      eulerFailedAt_ = n_;
+    }
+  }
+  if (!axisAngleFailedAt_) {
+    Eigen::Vector4d x;
+    x << axis_, angle_;
+    if (const auto next = axisAngleRk4Step(x, w, h)) {
+      axis_ = next->head<3>();
+      angle_ = (*next)[3];
+    } else {
+      axisAngleFailedAt_ = n_;
+    }
   }
 }
 
@@ -62,6 +92,9 @@ RateSample RateStepper::sample() const {
   s.rk4 = rk4_;
   s.eulerIntegrated = euler_;
   s.eulerFailedAt = eulerFailedAt_;
+  s.axisIntegrated = axis_;
+  s.angleIntegrated = angle_;
+  s.axisAngleFailedAt = axisAngleFailedAt_;
   s.referenceEuler = toEuler(reference_, settings_.sequence);
   if (!s.referenceEuler.gimbalLock) {
     const EulerRates r = eulerRates(settings_.sequence, s.referenceEuler.angles, settings_.omega);
@@ -69,6 +102,7 @@ RateSample RateStepper::sample() const {
   }
   s.errRk4Deg = angleBetweenDeg(rk4_, reference_);
   s.errEulerDeg = angleBetweenDeg(fromEuler(settings_.sequence, euler_), reference_);
+  s.errAxisAngleDeg = angleBetweenDeg(EulerParams::fromAxisAngle(axis_, angle_), reference_);
   return s;
 }
 
@@ -76,7 +110,8 @@ bool RateSample::finite() const {
   return std::isfinite(t) && reference.toVector().allFinite() && rk4.toVector().allFinite() &&
          eulerIntegrated.allFinite() && referenceEuler.angles.allFinite() &&
          (!referenceRates || referenceRates->allFinite()) && std::isfinite(errRk4Deg) &&
-         std::isfinite(errEulerDeg);
+         std::isfinite(errEulerDeg) && axisIntegrated.allFinite() &&
+         std::isfinite(angleIntegrated) && std::isfinite(errAxisAngleDeg);
 }
 
 RateSample simulateRatesTo(const RateComparison& settings, long n) {

@@ -1,6 +1,7 @@
 // The rate-kinematics comparison (docs/math.md §4): one body turning at constant body ω,
-// integrated three ways from the same start with the same step h, to show that the
-// quaternion path is bounded everywhere while the Euler-angle path blows up near lock.
+// integrated four ways from the same start with the same step h, to show that the
+// quaternion path is bounded everywhere while the Euler-angle path blows up near lock and
+// the axis–angle path near φ = 0.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,14 +34,21 @@ struct RateSample {
   // is not taken: the integration has failed from then on and keeps its last angles.
   Eigen::Vector3d eulerIntegrated = Eigen::Vector3d::Zero();
   std::optional<long> eulerFailedAt;  // the first step it could not reach, once it failed
+  // 4. RK4 on the axis–angle rates (axisAngleRates), the axis renormalised each step; it
+  // fails the same way where a stage lands on sin(φ/2) = 0 (at once for a start at rest
+  // relative to the world, φ = 0, whose axis is undefined).
+  Eigen::Vector3d axisIntegrated = Eigen::Vector3d::UnitX();
+  double angleIntegrated = 0.0;
+  std::optional<long> axisAngleFailedAt;
   // matrixToEuler of the reference (canonical ranges, the lock diagnosis) and its Euler
   // rates, which are none at lock.
   EulerSolution referenceEuler;
   std::optional<Eigen::Vector3d> referenceRates;
-  // The angle of q_ref* ⊗ q, degrees in [0, 180], of the RK4 quaternion and of the
-  // attitude of the Euler-integrated angles.
+  // The angle of q_ref* ⊗ q, degrees in [0, 180], of the RK4 quaternion, of the attitude
+  // of the Euler-integrated angles and of the integrated axis and angle.
   double errRk4Deg = 0.0;
   double errEulerDeg = 0.0;
+  double errAxisAngleDeg = 0.0;
 
   double beta() const { return referenceEuler.angles[1]; }  // the reference's middle angle
   // Whether the numbers a row prints are finite (the Euler rates are none at lock).
@@ -70,6 +78,9 @@ class RateStepper {
   EulerParams rk4_;
   Eigen::Vector3d euler_;
   std::optional<long> eulerFailedAt_;
+  Eigen::Vector3d axis_;
+  double angle_;
+  std::optional<long> axisAngleFailedAt_;
 };
 
 // The sample at step n, simulated from the start.

@@ -26,7 +26,8 @@ RateComparison rateSettings(const Eigen::Vector3d& omegaDeg, const std::string& 
 const std::vector<std::string> kRateColumns = split(
     "t,q_ref_1,q_ref_2,q_ref_3,q_ref_4,q_rk4_1,q_rk4_2,q_rk4_3,q_rk4_4,"
     "euler_int_a,euler_int_b,euler_int_c,euler_ref_a,euler_ref_b,euler_ref_c,"
-    "rate_a,rate_b,rate_c,beta,err_rk4_deg,err_euler_deg,lock,euler_failed");
+    "rate_a,rate_b,rate_c,beta,err_rk4_deg,err_euler_deg,axis_int_1,axis_int_2,axis_int_3,"
+    "angle_int,err_axis_angle_deg,lock,euler_failed,axis_angle_failed");
 
 TEST(SimulateRates, CsvMatchesTheLibrary) {
   // Passing 0.01° from β = 90° with a coarse step (the README's example).
@@ -55,8 +56,14 @@ TEST(SimulateRates, CsvMatchesTheLibrary) {
     expectClose(csv.number(n, "beta"), rad2deg(s.beta()), at);
     expectClose(csv.number(n, "err_rk4_deg"), s.errRk4Deg, at);
     expectClose(csv.number(n, "err_euler_deg"), s.errEulerDeg, at);
+    for (int i = 0; i < 3; ++i) {
+      expectClose(csv.number(n, "axis_int_" + std::to_string(i + 1)), s.axisIntegrated[i], at);
+    }
+    expectClose(csv.number(n, "angle_int"), rad2deg(s.angleIntegrated), at);
+    expectClose(csv.number(n, "err_axis_angle_deg"), s.errAxisAngleDeg, at);
     EXPECT_EQ(csv.cell(n, "lock"), "0");
     EXPECT_EQ(csv.cell(n, "euler_failed"), "0");
+    EXPECT_EQ(csv.cell(n, "axis_angle_failed"), "0");
   }
   // The lesson in the last row: degrees of Euler error, none for the quaternion.
   EXPECT_GT(csv.number(20, "err_euler_deg"), 1.0);

@@ -147,3 +147,57 @@ TEST(RateMatrix, MapsTheEulerRatesBackToTheBodyRates) {
 
 }  // namespace
 }  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// The axis–angle rates are the exact motion's: q(t) = q0 ⊗ exp(ωt/2) read as axis and angle,
+// differenced centrally; and they blow up as φ → 0 like |a×ω|/φ (cot(φ/2)/2 ≈ 1/φ), where the
+// quaternion's rates stay |ω|/2.
+TEST(AxisAngleRates, AreTheExactMotionsAndBlowUpAsPhiGoesToZero) {
+  const Eigen::Vector3d omega(0.4, -0.3, 0.2);  // rad/s, body
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 2).normalized();
+  for (const double phi : {1.0, 0.1, 0.01, 0.001}) {
+    const EulerParams q0 = EulerParams::fromAxisAngle(axis, phi);
+    const double h = 1e-4 * phi;
+    const EulerParams::AxisAngle ahead = integrateExact(q0, omega, h).toAxisAngle();
+    const EulerParams::AxisAngle behind = integrateExact(q0, omega, -h).toAxisAngle();
+    const Eigen::Vector3d axisRate = (ahead.axis - behind.axis) / (2 * h);
+    const AxisAngleRates rates = axisAngleRates(axis, phi, omega);
+    ASSERT_FALSE(rates.singular);
+    EXPECT_LT((rates.axisRate - axisRate).norm(), 1e-6 * rates.axisRate.norm()) << phi;
+    EXPECT_NEAR(rates.angleRate, (ahead.angle - behind.angle) / (2 * h), 1e-7) << phi;
+    if (phi <= 0.01) {
+      EXPECT_NEAR(rates.axisRate.norm() * phi, axis.cross(omega).norm(), 1e-3) << phi;
+    }
+    EXPECT_NEAR(quaternionRate(q0, omega).norm(), omega.norm() / 2, 1e-15);
+  }
+  EXPECT_TRUE(axisAngleRates(axis, 0.0, omega).singular);
+  EXPECT_TRUE(axisAngleRates(axis, 2 * kPi, omega).singular);
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// At lock only α̇ and γ̇ separately are lost: β̇ = q cγ − r sγ for Z-Y-X, at β = 90° too, and
+// off lock it is the solved rate's middle component, for all 24 strings.
+TEST(EulerRatesMiddle, ExistsAtLockToo) {
+  const Eigen::Vector3d omega(0.3, -0.8, 1.1);
+  const double g = deg2rad(-20);
+  const EulerRates lock =
+      eulerRates(*EulerSequence::parse("ZYX"), Eigen::Vector3d(deg2rad(35), kPi / 2, g), omega);
+  EXPECT_TRUE(lock.singular);
+  EXPECT_NEAR(lock.middle, omega[1] * std::cos(g) - omega[2] * std::sin(g), 1e-12);
+  for (const std::string& name : EulerSequence::allNames()) {
+    const Eigen::Vector3d angles(deg2rad(35), deg2rad(50), g);
+    const EulerRates r = eulerRates(*EulerSequence::parse(name), angles, omega);
+    ASSERT_FALSE(r.singular) << name;
+    EXPECT_NEAR(r.middle, r.rates[1], 1e-12) << name;
+  }
+}
+
+}  // namespace
+}  // namespace gimbal

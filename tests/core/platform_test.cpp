@@ -123,6 +123,9 @@ TEST(Platform, APurePitchThroughNinetyLocksTheThreeGimbalsButNotTheFour) {
   EXPECT_DOUBLE_EQ(lock.t, 9.0);
   EXPECT_TRUE(lock.threeLocked);
   EXPECT_FALSE(lock.threeRates.has_value());
+  // The middle gimbal's own rate still exists there: it follows the pitch at 10°/s.
+  EXPECT_NEAR(std::abs(rad2deg(lock.threeMiddleRate)), 10.0, 1e-9);
+  EXPECT_NEAR(lock.threeMiddleRate, (*samples[899].threeRates)[1], 1e-9);
   EXPECT_TRUE(lock.fourRates.has_value());  // the four gimbals still have three square axes
   EXPECT_FALSE(samples[899].threeLocked);
   // What the three cannot follow: a turn about the cluster's x, across the middle (y) axis

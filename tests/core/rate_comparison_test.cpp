@@ -1,11 +1,12 @@
-// The rate-kinematics comparison (docs/math.md §4): exact step, quaternion RK4 and Euler-rate
-// RK4 from the same start.
+// The rate-kinematics comparison (docs/math.md §4): exact step, quaternion RK4, Euler-rate
+// RK4 and axis–angle RK4 from the same start.
 #include "core/rate_comparison.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "core/kinematics.hpp"
 
@@ -177,6 +178,41 @@ TEST(RateComparison, TimeSliderPicksTheNearestStep) {
   EXPECT_EQ(stepNearest(s, 0.0149), 1);
   EXPECT_EQ(stepNearest(s, 0.0151), 2);
   EXPECT_DOUBLE_EQ(simulateRatesTo(s, stepNearest(s, 2.5)).t, 2.5);
+}
+
+}  // namespace
+}  // namespace gimbal
+
+namespace gimbal {
+namespace {
+
+// The fourth integration, RK4 on the axis–angle rates: exact to RK4's order away from φ = 0,
+// stopped where the path passes the identity (the axis undefined), where the quaternion
+// RK4 goes on unharmed; and a start at the identity cannot begin.
+TEST(RateComparisonAxisAngle, FailsWhereThePathPassesTheIdentity) {
+  RateComparison through;
+  through.sequence = *EulerSequence::parse("ZYX");
+  through.startAngles = Eigen::Vector3d(deg2rad(30), 0, 0);
+  through.omega = Eigen::Vector3d(0, 0, deg2rad(-30));  // back to the identity at t = 1 s
+  through.step = 0.01;
+  const RateSample passed = simulateRatesTo(through, 200);
+  ASSERT_TRUE(passed.axisAngleFailedAt.has_value());
+  EXPECT_NEAR(static_cast<double>(*passed.axisAngleFailedAt), 100.0, 1.0);
+  EXPECT_LT(passed.errRk4Deg, 1e-9);
+  EXPECT_GT(passed.errAxisAngleDeg, 25.0);  // it kept the attitude it had near φ = 0
+
+  RateComparison atRest = through;
+  atRest.startAngles = Eigen::Vector3d::Zero();
+  EXPECT_EQ(simulateRatesTo(atRest, 1).axisAngleFailedAt, std::optional<long>(1));
+
+  RateComparison away;
+  away.sequence = *EulerSequence::parse("ZYX");
+  away.startAngles = Eigen::Vector3d(deg2rad(30), deg2rad(20), deg2rad(10));
+  away.omega = Eigen::Vector3d(deg2rad(5), deg2rad(10), deg2rad(-3));
+  away.step = 0.01;
+  const RateSample fine = simulateRatesTo(away, 200);
+  EXPECT_FALSE(fine.axisAngleFailedAt.has_value());
+  EXPECT_LT(fine.errAxisAngleDeg, 1e-6);
 }
 
 }  // namespace

@@ -35,8 +35,12 @@ Row rateRow(const RateSample& s, bool radians) {
   row.number("beta", s.beta() * unit);
   row.number("err_rk4_deg", s.errRk4Deg);
   row.number("err_euler_deg", s.errEulerDeg);
+  row.vector<3>("axis_int", s.axisIntegrated, "123");
+  row.number("angle_int", s.angleIntegrated * unit);
+  row.number("err_axis_angle_deg", s.errAxisAngleDeg);
   row.flag("lock", s.referenceAtLock());
   row.flag("euler_failed", s.eulerFailedAt.has_value());
+  row.flag("axis_angle_failed", s.axisAngleFailedAt.has_value());
   return row;
 }
 
@@ -79,7 +83,8 @@ void addRatesCommand(CLI::App* simulate, CommandMode mode) {
   auto opt = std::make_shared<RatesOptions>();
   CLI::App* cmd = simulate->add_subcommand(
       "rates",
-      "Constant body rates integrated three ways: exact, quaternion RK4, Euler-angle RK4.");
+      "Constant body rates integrated four ways: exact, quaternion RK4, Euler-angle RK4, "
+      "axis-angle RK4.");
   cmd->add_option("--omega", opt->omega,
                   "P Q R: body angular velocity, deg/s (rad/s with --radians)")
       ->expected(3)
@@ -99,9 +104,14 @@ void addRatesCommand(CLI::App* simulate, CommandMode mode) {
   beta                    the reference's middle angle
   err_rk4_deg             angle of q_ref* ⊗ q_rk4, degrees
   err_euler_deg           the same for the attitude of euler_int
+  axis_int_1..3, angle_int  RK4 on the axis-angle rates ȧ = ½[a× − cot(φ/2) a×a×]ω,
+                          φ̇ = aᵀω from the start's axis and angle, the axis renormalised
+  err_axis_angle_deg      the angle of q_ref* ⊗ q for axis_int, angle_int
   lock                    1 when the reference is at gimbal lock
   euler_failed            1 once a stage of the Euler RK4 landed on the lock; from then on
                           euler_int keeps its last angles
+  axis_angle_failed       1 once a stage of the axis-angle RK4 landed on φ = 0 (sin(φ/2) = 0,
+                          where the axis is undefined: at once for a start at the identity)
 Angles in degrees (rates in deg/s), radians with --radians.
 
 EXAMPLE

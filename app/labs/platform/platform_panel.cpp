@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "labs/platform/platform_scene.hpp"
 #include "labs/platform/platform_state.hpp"
@@ -53,19 +54,24 @@ void lamp(const char* name, bool lit, const ImVec4& color) {
   ImGui::TextColored(lit ? color : kDim, lit ? "[%s]" : " %s ", name);
 }
 
-// One cell of the gimbal table at (x, y) in the window: a name, an angle and a rate (∞ where
-// none exists).
-void cell(float x, float y, const char* name, double degrees, double rate, const ImVec4& color) {
+// Where the four gimbals' half of the table starts, at size unit 1: clear of the three's
+// widest rate, "none".
+constexpr float kFourColumn = 218.0f;
+
+// One cell of the gimbal table at (x, y) in the window: a name, an angle and its signed rate
+// ("none" where none exists: the outer and inner of the three at lock).
+void cell(float x, float y, const char* name, double degrees, std::optional<double> rate,
+          const ImVec4& color) {
   const float u = uiUnit();
   ImGui::SetCursorPos(ImVec2(x * u, y));
   ImGui::TextColored(color, "%s", name);
   ImGui::SetCursorPos(ImVec2((x + 92) * u, y));
   ImGui::Text("%7.1f°", degrees);
   ImGui::SetCursorPos(ImVec2((x + 160) * u, y));
-  if (std::isfinite(rate)) {
-    ImGui::Text("%5.0f", rate);
+  if (rate) {
+    ImGui::Text("%+5.0f", printable(*rate, 0));
   } else {
-    ImGui::TextColored(kPinned, "  ∞");
+    ImGui::TextColored(kPinned, " none");
   }
 }
 
@@ -74,26 +80,34 @@ void drawNow(const PlatformModel& m, Readouts hidden) {
   const PlatformSample& s = m.now();
   const std::size_t i = m.index;
   ImGui::Text("t = %.2f s of %.0f s   path: %s", s.t, m.state.duration, pathName(m.state.path));
-  ImGui::Text("middle %.2f°", run.middleDeg[i]);
+  // The middle gimbal's own angle, as the table gives it; the lamps watch its size.
+  ImGui::Text("middle %+.2f°", printable(run.threeDeg[1][i], 2));
   lamp("GIMBAL LOCK", run.middleDeg[i] > kLampDeg, kWarn);
   lamp("COARSE ALIGN", run.middleDeg[i] > kCoarseAlignDeg, kBad);
   lamp("LOCK", s.threeLocked, kPinned);
   ImGui::TextColored(kDim, "3 gimbals   angle  °/s");
-  ImGui::SameLine(ImGui::GetCursorPosX() + 205 * uiUnit());
+  ImGui::SameLine(ImGui::GetCursorPosX() + kFourColumn * uiUnit());
   ImGui::TextColored(kDim, "4 gimbals   angle  °/s");
   const float left = ImGui::GetCursorPosX() / uiUnit();
   for (std::size_t k = 0; k < 4; ++k) {
     const float y = ImGui::GetCursorPosY();
+    const int n = static_cast<int>(k);
     if (k < 3) {
-      cell(left, y, kThreeNames[k], run.threeDeg[k][i], run.threeRateDeg[k][i],
-           colorOf(kThreeRoles[k]));
+      std::optional<double> rate;  // at lock only the middle gimbal's exists
+      if (s.threeRates) {
+        rate = rad2deg((*s.threeRates)[n]);
+      } else if (k == 1) {
+        rate = rad2deg(s.threeMiddleRate);
+      }
+      cell(left, y, kThreeNames[k], run.threeDeg[k][i], rate, colorOf(kThreeRoles[k]));
     }
     if (k == 2 && (hidden & kInnerRoll)) {
-      ImGui::SetCursorPos(ImVec2((left + 205) * uiUnit(), y));
+      ImGui::SetCursorPos(ImVec2((left + kFourColumn) * uiUnit(), y));
       ImGui::TextColored(kDim, "inner roll: reveal to see");
       continue;
     }
-    cell(left + 205, y, kFourNames[k], run.fourDeg[k][i], run.fourRateDeg[k][i],
+    cell(left + kFourColumn, y, kFourNames[k], run.fourDeg[k][i],
+         s.fourRates ? std::optional(rad2deg((*s.fourRates)[n])) : std::nullopt,
          colorOf(kFourRoles[k]));
   }
   ImGui::Text("largest rate so far: 3 gimbals %.0f°/s, 4 gimbals %.0f°/s",

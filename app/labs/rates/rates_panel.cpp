@@ -22,6 +22,8 @@ const ImVec4 kEpsColors[4] = {kAlphaColor, kBetaColor, kGammaColor, {0.95f, 0.95
 // The ghosts' colours in the scene.
 const ImVec4 kRk4Text{kRk4Color.x(), kRk4Color.y(), kRk4Color.z(), kRk4Color.w()};
 const ImVec4 kEulerText{kEulerColor.x(), kEulerColor.y(), kEulerColor.z(), kEulerColor.w()};
+const ImVec4 kAxisAngleText{kAxisAngleColor.x(), kAxisAngleColor.y(), kAxisAngleColor.z(),
+                            kAxisAngleColor.w()};
 const ImVec4 kLockSpan{1.00f, 0.10f, 0.90f, 0.30f};
 
 // As wide as the sidebar, this tall (at uiUnit() 1).
@@ -76,7 +78,8 @@ void rateMatrixSection(const RatesState& state, const RateSample& sample, Readou
     const double size = std::abs(inverse(r, c));
     return size > 10 ? kBad : size > 2 ? kWarn : ImVec4(1, 1, 1, 1);
   });
-  wrapped(kDim, "entries with 1/det E in them grow without bound near lock (coloured past 2, then 10)");
+  wrapped(kDim,
+          "entries with 1/det E in them grow without bound near lock (coloured past 2, then 10)");
 }
 
 void errorText(const char* what, double deg, const ImVec4& color) {
@@ -124,10 +127,18 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
     errorText("off: quaternion RK4", sample.errRk4Deg, kRk4Text);
     ImGui::SameLine();
     errorText("  Euler-angle RK4", sample.errEulerDeg, kEulerText);
+    errorText("axis-angle RK4", sample.errAxisAngleDeg, kAxisAngleText);
+    ImGui::SameLine();
+    ImGui::TextColored(kDim, "  at φ = %.1f°", rad2deg(sample.angleIntegrated));
+    wrapped(kDim, "its rates da/dt = ½[a× − cot(φ/2) a×a×]ω, dφ/dt = aᵀω have no value at φ = 0");
   }
   if (sample.eulerFailedAt && !(hidden & kErrors)) {
     ImGui::TextColored(kBad, "Euler RK4 stopped at t = %.2f s: a stage hit the lock",
                        static_cast<double>(*sample.eulerFailedAt) * state.stepSeconds);
+  }
+  if (sample.axisAngleFailedAt && !(hidden & kErrors)) {
+    ImGui::TextColored(kBad, "axis-angle RK4 stopped at t = %.2f s: a stage hit φ = 0",
+                       static_cast<double>(*sample.axisAngleFailedAt) * state.stepSeconds);
   }
 
   const RatesRun::Series& s = run.series();
@@ -152,7 +163,9 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
     errors.yMin = 1e-12;
     errors.yMax = 1e3;
     plot(errors, s.t,
-         {{"quaternion RK4", kRk4Text, &s.errRk4Deg}, {"Euler RK4", kEulerText, &s.errEulerDeg}});
+         {{"quaternion RK4", kRk4Text, &s.errRk4Deg},
+          {"Euler RK4", kEulerText, &s.errEulerDeg},
+          {"axis-angle RK4", kAxisAngleText, &s.errAxisAngleDeg}});
   }
 
   // The table of docs/math.md §4, from the core.

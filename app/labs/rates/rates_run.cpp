@@ -32,7 +32,8 @@ RatesRun::RatesRun(const RatesState& state)
       stride_(std::max(1L, (steps_ + kMaxPoints - 1) / kMaxPoints)) {
   RateStepper stepper(settings_);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  double alphaMax = nan, betaMax = nan, gammaMax = nan, rk4Max = 0.0, eulerMax = 0.0;
+  double alphaMax = nan, betaMax = nan, gammaMax = nan, rk4Max = 0.0, eulerMax = 0.0,
+         axisAngleMax = 0.0;
   double closest = std::numeric_limits<double>::infinity();
   const auto addPoint = [&](const RateSample& s) {
     series_.t.push_back(s.t);
@@ -43,10 +44,11 @@ RatesRun::RatesRun(const RatesState& state)
     for (int i = 0; i < 4; ++i) series_.eps[static_cast<std::size_t>(i)].push_back(eps[i]);
     series_.errRk4Deg.push_back(rk4Max);
     series_.errEulerDeg.push_back(eulerMax);
+    series_.errAxisAngleDeg.push_back(axisAngleMax);
     series_.nose.push_back(s.reference.toActive().col(0));
     series_.lockDistanceDeg.push_back(closest);
     alphaMax = betaMax = gammaMax = nan;
-    rk4Max = eulerMax = 0.0;
+    rk4Max = eulerMax = axisAngleMax = 0.0;
     closest = std::numeric_limits<double>::infinity();
   };
   const auto measure = [&](const RateSample& s) {
@@ -59,6 +61,7 @@ RatesRun::RatesRun(const RatesState& state)
     }
     rk4Max = std::max(rk4Max, s.errRk4Deg);
     eulerMax = std::max(eulerMax, s.errEulerDeg);
+    axisAngleMax = std::max(axisAngleMax, s.errAxisAngleDeg);
     const double distance = rad2deg(s.referenceEuler.distanceToLock);
     closest = std::min(closest, distance);
     const bool near = distance < kNearLockDeg;

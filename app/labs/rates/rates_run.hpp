@@ -34,10 +34,10 @@ class RatesRun {
     // The largest |α̇|, |β̇|, |γ̇| of the reference within each point's stride, °/s; NaN
     // where every step of the stride is at lock (the rates do not exist there).
     std::vector<double> alphaRate, betaRate, gammaRate;
-    std::array<std::vector<double>, 4> eps;      // the reference's ε1..ε4 at each point
-    std::vector<double> errRk4Deg, errEulerDeg;  // the largest errors within the stride
-    std::vector<Eigen::Vector3d> nose;           // the reference's nose (body x) at each point
-    std::vector<double> lockDistanceDeg;         // the reference's least distance to lock
+    std::array<std::vector<double>, 4> eps;  // the reference's ε1..ε4 at each point
+    std::vector<double> errRk4Deg, errEulerDeg, errAxisAngleDeg;  // the largest within the stride
+    std::vector<Eigen::Vector3d> nose;    // the reference's nose (body x) at each point
+    std::vector<double> lockDistanceDeg;  // the reference's least distance to lock
   };
   const Series& series() const { return series_; }
 

@@ -78,6 +78,12 @@ Scene buildScene(const RatesState& state, const RateSample& sample, const RatesR
     addGhost(scene, kTagGhostEuler, eulerToMatrix(state.sequence, sample.eulerIntegrated),
              kEulerColor, errorsConcealed ? "" : ghostLabel("Euler-angle RK4", sample.errEulerDeg));
   }
+  if (sample.errAxisAngleDeg > kGhostThresholdDeg) {
+    addGhost(scene, kTagGhostAxisAngle,
+             EulerParams::fromAxisAngle(sample.axisIntegrated, sample.angleIntegrated).toActive(),
+             kAxisAngleColor,
+             errorsConcealed ? "" : ghostLabel("axis-angle RK4", sample.errAxisAngleDeg));
+  }
   return scene;
 }
 

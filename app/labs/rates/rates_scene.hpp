@@ -12,6 +12,7 @@ namespace gimbal::labs::rates {
 inline constexpr const char* kTagNoseTrail = "nose-trail";
 inline constexpr const char* kTagGhostRk4 = "ghost-rk4";
 inline constexpr const char* kTagGhostEuler = "ghost-euler";
+inline constexpr const char* kTagGhostAxisAngle = "ghost-axis-angle";
 
 // A ghost is drawn once its attitude is this far from the reference's.
 inline constexpr double kGhostThresholdDeg = 0.5;
