@@ -142,6 +142,16 @@ class Lab {
   // Stops what runs (on reset, load and scene changes).
   virtual void stop() {}
 
+  // Direct manipulation: whether a left press along `ray` takes hold of a part of the lab's
+  // scene (a gimbal ring); then each move of the pointer turns it (`snap`, Shift: to round
+  // values) until release(). Nothing by default, and then the drag orbits the camera.
+  // hover() notes what the pointer is over (none: no ray), for the scene to light it, and
+  // returns whether that changed.
+  virtual bool grab(const AppState& /*state*/, const Ray& /*ray*/) { return false; }
+  virtual void drag(AppState& /*state*/, const Ray& /*ray*/, bool /*snap*/) {}
+  virtual void release() {}
+  virtual bool hover(const AppState& /*state*/, const std::optional<Ray>& /*ray*/) { return false; }
+
   // Its public vocabulary: what its panel, scene and plots show, by name, for lesson files.
   virtual std::vector<Readout> readouts() const = 0;
   virtual std::vector<LessonActivity> lessonActivities() { return {}; }

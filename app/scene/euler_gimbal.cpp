@@ -37,21 +37,32 @@ Camera eulerGimbalCamera(float aspect) {
   return frameSphere(kGimbalCenter, 3.9f, Vector3f(4.04f, 11.05f, 5.48f), aspect);
 }
 
-Scene eulerGimbalScene(const GimbalModel& model, const Camera& camera, bool showDetermined) {
+RingPlacement ringPlacement(const GimbalModel& model, int ring) {
+  const EulerSequence& nested = model.nested;
+  const auto n = static_cast<std::size_t>(ring);
+  // Ring frames: the outer turns by the first angle, the middle by the second inside it,
+  // the inner (carrying the aircraft) is the whole attitude R.
+  const Eigen::Matrix3d frame =
+      ring == 0   ? axisRotation(nested.axes[0], model.nestedAngles[0])
+      : ring == 1 ? Eigen::Matrix3d(axisRotation(nested.axes[0], model.nestedAngles[0]) *
+                                    axisRotation(nested.axes[1], model.nestedAngles[1]))
+                  : model.R;
+  // The outer and middle rings' planes hold their own axle and the next ring's, so at
+  // lock (a3 ∥ a1) those two fold into one plane, as in a real gimbal. The inner ring
+  // stands across the middle ring's axle, to be seen apart from it.
+  const int normal = ring < 2 ? 3 - nested.axes[n] - nested.axes[n + 1] : nested.axes[1];
+  return {frame, frame * zTo(normal), kGimbalRingRadius[n], model.axes.axes.col(ring)};
+}
+
+Scene eulerGimbalScene(const GimbalModel& model, const Camera& camera, bool showDetermined,
+                       int highlighted) {
   Scene scene;
   scene.camera = camera;
   const Models& lib = models();
   const Vector3d& written = model.angles;
   const EulerSequence& nested = model.nested;
-  const Vector3d& angles = model.nestedAngles;
   const Eigen::Matrix3d& R = model.R;
   const bool locked = model.locked();
-
-  // Ring frames: the outer turns by the first angle, the middle by the second inside it,
-  // the inner (carrying the aircraft) is the whole attitude R.
-  const std::array<Eigen::Matrix3d, 3> frames{
-      axisRotation(nested.axes[0], angles[0]),
-      axisRotation(nested.axes[0], angles[0]) * axisRotation(nested.axes[1], angles[1]), R};
 
   Material lacquer;
   lacquer.specular = 0.6f;
@@ -59,15 +70,14 @@ Scene eulerGimbalScene(const GimbalModel& model, const Camera& camera, bool show
   for (int n = 0; n < 3; ++n) {
     const auto ring = static_cast<std::size_t>(n);
     const int axis = nested.axes[ring];
-    // The outer and middle rings' planes hold their own axle and the next ring's, so at
-    // lock (a3 ∥ a1) those two fold into one plane, as in a real gimbal. The inner ring
-    // stands across the middle ring's axle, to be seen apart from it.
-    const int normal = n < 2 ? 3 - axis - nested.axes[ring + 1] : nested.axes[1];
+    const RingPlacement place = ringPlacement(model, n);
     const bool aligned = locked && n != 1;  // at lock a1 and a3 coincide
+    Material finish = lacquer;
+    if (n == highlighted) finish.emissive = 0.35f;  // lit: under the pointer or in the hand
     scene.meshes.push_back({lib.gimbalRings[ring][static_cast<std::size_t>(axis)],
-                            placement(frames[ring] * zTo(normal), kGimbalCenter), lacquer});
+                            placement(place.orientation, kGimbalCenter), finish});
     scene.meshes.push_back({lib.gimbalPins[ring][aligned ? 3 : static_cast<std::size_t>(axis)],
-                            placement(frames[ring] * zTo(axis), kGimbalCenter), lacquer});
+                            placement(place.frame * zTo(axis), kGimbalCenter), lacquer});
 
     const Vector3f a = model.axes.axes.col(n).cast<float>();
     const float reach = kGimbalRingRadius[ring] + (n == 0 ? 0.9f : 0.35f);

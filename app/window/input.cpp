@@ -1,5 +1,7 @@
-// The mouse on the scene: left-drag orbits, right-drag pans, the wheel zooms; while a lab
-// captures input (try-to-aim), a left-drag points instead, through the ray under the mouse.
+// The mouse on the scene: left-drag orbits, right-drag pans, the wheel zooms; a left press
+// on a part the lab lets one take (a gimbal ring) turns it instead while held, and the part
+// under the pointer is lit; while a lab captures input (try-to-aim), a left-drag points,
+// through the ray under the mouse.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -16,16 +18,25 @@ void WindowApp::onMouseButton(int button, int action) {
   showHint_ = false;
   if (action == GLFW_RELEASE) {
     if (button == dragButton_) dragButton_ = -1;
+    if (grabbing_) lab().release();
+    grabbing_ = false;
     return;
   }
   if (ImGui::GetIO().WantCaptureMouse) return;  // a panel has it
   if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
   dragButton_ = button;
   glfwGetCursorPos(window_->handle(), &lastX_, &lastY_);
+  if (button == GLFW_MOUSE_BUTTON_LEFT && !lab().capturesInput()) {
+    grabbing_ = lab().grab(state_, cursorRay());
+  }
 }
 
 std::optional<labs::Ray> WindowApp::dragRay() {
   if (dragButton_ != GLFW_MOUSE_BUTTON_LEFT || !lab().capturesInput()) return std::nullopt;
+  return cursorRay();
+}
+
+labs::Ray WindowApp::cursorRay() {
   // The cursor in framebuffer pixels.
   int ww = 1, wh = 1, fw = 1, fh = 1;
   glfwGetWindowSize(window_->handle(), &ww, &wh);
@@ -43,10 +54,22 @@ std::optional<labs::Ray> WindowApp::dragRay() {
 
 void WindowApp::onCursor(double x, double y) {
   wake();
-  if (dragButton_ < 0) return;
   const float dx = static_cast<float>(x - lastX_), dy = static_cast<float>(y - lastY_);
   lastX_ = x;
   lastY_ = y;
+  if (dragButton_ < 0) {
+    // Over a panel the pointer is over no part of the scene.
+    lab().hover(state_,
+                ImGui::GetIO().WantCaptureMouse ? std::nullopt : std::optional(cursorRay()));
+    return;
+  }
+  if (grabbing_) {
+    GLFWwindow* w = window_->handle();
+    const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    lab().drag(state_, cursorRay(), shift);
+    return;
+  }
   if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT && lab().capturesInput()) return;  // dragRay()
   if (dragButton_ == GLFW_MOUSE_BUTTON_LEFT) {
     state_.camera = orbit(freeCamera(), dx, dy);

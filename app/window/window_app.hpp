@@ -113,7 +113,8 @@ class WindowApp {
   void replayTaps();
 
   // input.cpp
-  std::optional<labs::Ray> dragRay();
+  std::optional<labs::Ray> dragRay();  // the cursor's ray while a capturing lab is dragged
+  labs::Ray cursorRay();               // the ray under the cursor, into the scene
 
   // recording.cpp: one cycle of the play as an animated GIF.
   struct Recording;
@@ -169,6 +170,7 @@ class WindowApp {
   std::vector<int> pressedSinceFrame_, tapped_, heldForTap_;
 
   int dragButton_ = -1;
+  bool grabbing_ = false;  // the left drag turns a part of the lab's (Lab::grab)
   double lastX_ = 0.0, lastY_ = 0.0;
   int pendingFrames_ = kFramesAfterEvent;
   double lastTick_ = 0.0, nextAnimationFrame_ = 0.0;  // glfwGetTime seconds

@@ -4,8 +4,8 @@
 find_package(X11 REQUIRED)  # to read back what the server shows of the window
 add_executable(window_tests window_input_test.cpp window_files_test.cpp window_no_display_test.cpp
                             app_process.cpp screen_grab.cpp)
-target_link_libraries(window_tests PRIVATE gimbal_test_support gimbal_labs gimbal_files
-                                           X11::X11 GTest::gtest_main)
+target_link_libraries(window_tests PRIVATE gimbal_test_support gimbal_labs gimbal_render
+                                           gimbal_files X11::X11 GTest::gtest_main)
 target_compile_definitions(window_tests PRIVATE GIMBAL_LAB_EXE="$<TARGET_FILE:gimbal-lab>")
 add_dependencies(window_tests gimbal-lab)
 # Two X servers of their own, so that the two halves run side by side: each on a display

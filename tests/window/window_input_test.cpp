@@ -1,8 +1,16 @@
 // The window under real X input: its frames equal snapshot's, a slider dragged moves the gun
 // and the DOF readout, typed entries end on Enter, keys of another scene, the wheel's limits,
 // and an idle window's CPU.
+#include <Eigen/Geometry>
+
+#include "labs/gimbal/gimbal_grab.hpp"
+#include "labs/gimbal/gimbal_lab.hpp"
+#include "labs/gimbal/gimbal_state.hpp"
 #include "labs/gunner/gunner_state.hpp"
+#include "labs/panels.hpp"
 #include "labs/state_file.hpp"
+#include "render/camera.hpp"
+#include "scene/euler_gimbal.hpp"
 #include "window_fixture.hpp"
 
 namespace gimbal {
@@ -157,8 +165,8 @@ TEST_F(WindowX11Input, CtrlClickEntryEndsOnAQuickEnterEveryTimeAndTheKeysWorkAft
 
 TEST_F(WindowX11Input, AKeyOfAnotherSceneSaysWhoseItIs) {
   auto app = launch({"--preset", "gimbal-zyx", "--width", "1280", "--height", "720"});
-  key("t");
-  waitForLine(*app, "T belongs to the Gunner's mount");
+  key("a");
+  waitForLine(*app, "A belongs to the Gunner's mount");
   quit(*app);
 }
 
@@ -204,6 +212,66 @@ TEST_F(WindowX11Input, TheWheelStaysWithinTheCameraLimitsAndSavedStatesLoadBack)
     // And a snapshot renders it.
     snapshot({"--state", path("state.json")}, std::string("zoom") + button + ".png");
   }
+  quit(*app);
+}
+
+// A drag of the outer ring by a known pointer path, 30° round its axle: α follows by 30°
+// (to the pointer's pixels), the rest stay; the window's own viewport and camera (those of
+// the lab and the panels' layout) say where the ring is on the screen.
+TEST_F(WindowX11Input, DraggingTheOuterRingTurnsItByThePointersAngle) {
+  test::writeText(path("state.json"), R"({"scene": "gimbal",
+    "gimbal": {"sequence": "ZYX", "angles": [35, 25, -20]}, "panels": true})");
+  auto app = launch({"--state", path("state.json"), "--width", "1280", "--height", "720"});
+  AppState state = labs::loadStateFile(path("state.json"), AppState{});
+  const labs::Lab& lab = labs::registry().of("gimbal");
+  const labs::FrameLayout layout = labs::frameLayout(1280, 720, 1.0f, true, false);
+  const scene::Viewport& v = layout.scene;
+  const scene::Camera camera = lab.cameraFor(state, v.aspect());
+  const GimbalModel model = labs::gimbal_lab::modelOf(state.section<GimbalState>());
+  const Eigen::Vector3d centre = scene::kGimbalCenter.cast<double>();
+  const scene::RingPlacement outer = scene::ringPlacement(model, 0);
+  // A point of the outer ring the pointer takes (no other ring in front of it), on the side
+  // that faces the camera, and where it goes turned 30° about the axle (z).
+  std::optional<Eigen::Vector3d> from;
+  for (double d = 0; d < 360 && !from; d += 5) {
+    const double a = deg2rad(d);
+    const Eigen::Vector3d p = centre + outer.radius * (std::cos(a) * outer.orientation.col(0) +
+                                                       std::sin(a) * outer.orientation.col(1));
+    const labs::Ray ray{camera.eye, (p.cast<float>() - camera.eye).normalized()};
+    const std::optional<labs::gimbal_lab::RingHit> hit = labs::gimbal_lab::ringUnder(model, ray);
+    // That very point (nothing in front of it), off the pins, where the ring barely moves.
+    const Eigen::Vector3d across = (p - centre) - (p - centre).dot(outer.axle) * outer.axle;
+    if (hit && hit->ring == 0 && (hit->point - p).norm() < 2e-3 &&
+        across.norm() > 0.7 * outer.radius) {
+      from = p;
+    }
+  }
+  ASSERT_TRUE(from);
+  const auto pixelOf = [&](double degrees) {
+    const Eigen::Vector3d p =
+        centre + Eigen::AngleAxisd(deg2rad(degrees), outer.axle) * (*from - centre);
+    Eigen::Vector2f pixel;
+    EXPECT_TRUE(render::projectToPixel(camera, p.cast<float>(), v.width, v.height, pixel));
+    return std::pair<std::string, std::string>{std::to_string(std::lround(pixel.x() + v.x)),
+                                               std::to_string(std::lround(pixel.y() + v.y))};
+  };
+  std::vector<std::string> drag = {
+      "mousemove", "--window",  windowId_, pixelOf(0).first, pixelOf(0).second, "sleep",
+      "0.2",       "mousedown", "1"};
+  for (const double d : {10.0, 20.0, 30.0}) {
+    const auto [x, y] = pixelOf(d);
+    drag.insert(drag.end(), {"sleep", "0.1", "mousemove", "--window", windowId_, x, y});
+  }
+  drag.insert(drag.end(), {"sleep", "0.2", "mouseup", "1"});
+  xdo(drag);
+  key("ctrl+s");
+  waitForLine(*app, "saved the state to");
+  const GimbalState after =
+      labs::loadStateFile(path("state.json"), AppState{}).section<GimbalState>();
+  EXPECT_NEAR(after.alphaDeg, 65.0, 1.0);  // a pixel is about 0.3° of the ring here
+  EXPECT_EQ(after.betaDeg, 25.0);
+  EXPECT_EQ(after.gammaDeg, -20.0);
+  EXPECT_FALSE(after.turns < kAllTurns);
   quit(*app);
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/turns.hpp"
 #include "labs/camera_presets.hpp"
+#include "labs/gimbal/gimbal_grab.hpp"
 #include "labs/gimbal/gimbal_panel.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/sweep.hpp"
@@ -70,12 +71,13 @@ void GimbalLab::validate(const AppState& state) const {
   }
 }
 
-GimbalView::GimbalView(const GimbalState& state, Readouts hidden)
-    : state_(state), model_(modelOf(state)), hidden_(hidden) {}
+GimbalView::GimbalView(const GimbalState& state, Readouts hidden, int highlighted)
+    : state_(state), model_(modelOf(state)), hidden_(hidden), highlighted_(highlighted) {}
 
 scene::Scene GimbalView::scene(const scene::Camera& camera) const {
   if (state_.turns >= kAllTurns) {
-    scene::Scene scene = scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined));
+    scene::Scene scene =
+        scene::eulerGimbalScene(model_, camera, !(hidden_ & kDetermined), highlighted_);
     if (state_.eulerAxis) scene::addEulerAxis(scene, model_.R);
     return scene;
   }
@@ -99,7 +101,60 @@ const GimbalModel& GimbalView::of(const LabView& view) {
 }
 
 std::unique_ptr<LabView> GimbalLab::view(const AppState& state) const {
-  return std::make_unique<GimbalView>(state.section<GimbalState>(), concealed());
+  const int highlighted = grabbed_ ? grabbed_->ring : hovered_;
+  return std::make_unique<GimbalView>(state.section<GimbalState>(), concealed(), highlighted);
+}
+
+namespace {
+
+// The written angle (degrees) that turns ring `ring`: the rings nest in the intrinsic
+// order, so an extrinsic sequence's outer ring turns by its third written angle.
+double& ringAngle(GimbalState& s, const GimbalModel& model, int ring) {
+  double* const written[3] = {&s.alphaDeg, &s.betaDeg, &s.gammaDeg};
+  return *written[model.writtenIndex[static_cast<std::size_t>(ring)]];
+}
+
+}  // namespace
+
+bool GimbalLab::grab(const AppState& state, const Ray& ray) {
+  const GimbalState& s = state.section<GimbalState>();
+  if (s.turns < kAllTurns) return false;
+  const GimbalModel model = modelOf(s);
+  const std::optional<RingHit> hit = ringUnder(model, ray);
+  if (!hit) return false;
+  // The point taken moves round the axle in the plane across it at its own height.
+  const Eigen::Vector3d axle = model.axes.axes.col(hit->ring);
+  const double height = (hit->point - scene::kGimbalCenter.cast<double>()).dot(axle);
+  const std::optional<Eigen::Vector3d> from = turnPlaneDirection(axle, height, ray);
+  if (!from) return false;
+  grabbed_ = Grip{hit->ring, height, *from,
+                  anglesDeg(s)[model.writtenIndex[static_cast<std::size_t>(hit->ring)]]};
+  return true;
+}
+
+void GimbalLab::drag(AppState& state, const Ray& ray, bool snap) {
+  if (!grabbed_) return;
+  GimbalState& s = state.section<GimbalState>();
+  // A ring's axle does not move when the ring itself turns: only the rings outside it move
+  // it, and they are not in the hand.
+  const GimbalModel model = modelOf(s);
+  const Eigen::Vector3d axle = model.axes.axes.col(grabbed_->ring);
+  const std::optional<Eigen::Vector3d> to = turnPlaneDirection(axle, grabbed_->height, ray);
+  if (!to) return;  // the pointer off the plane's visible side: keep the angle
+  double angle =
+      rad2deg(wrapAngle(deg2rad(grabbed_->angleDeg) + angleAbout(axle, grabbed_->from, *to)));
+  if (snap) angle = 5.0 * std::round(angle / 5.0);
+  ringAngle(s, model, grabbed_->ring) = angle;
+}
+
+bool GimbalLab::hover(const AppState& state, const std::optional<Ray>& ray) {
+  const GimbalState& s = state.section<GimbalState>();
+  std::optional<RingHit> hit;
+  if (ray && s.turns >= kAllTurns) hit = ringUnder(modelOf(s), *ray);
+  const int now = hit ? hit->ring : -1;
+  const bool changed = now != hovered_;
+  hovered_ = now;
+  return changed;
 }
 
 void GimbalLab::drawControls(AppState& state, ui::Widgets& widgets) const {

@@ -14,8 +14,9 @@ namespace gimbal::labs::gimbal_lab {
 
 class GimbalView : public LabView {
  public:
-  // `hidden`: the readouts an open lesson question keeps back (gimbal_panel.hpp).
-  GimbalView(const GimbalState& state, Readouts hidden);
+  // `hidden`: the readouts an open lesson question keeps back (gimbal_panel.hpp);
+  // `highlighted`: the ring under the pointer or in the hand, -1 for none.
+  GimbalView(const GimbalState& state, Readouts hidden, int highlighted = -1);
   scene::Scene scene(const scene::Camera& camera) const override;
   void drawReadout(const ui::PanelStyle& style) const override;
 
@@ -27,6 +28,7 @@ class GimbalView : public LabView {
   GimbalState state_;
   GimbalModel model_;
   Readouts hidden_;
+  int highlighted_;
 };
 
 class GimbalLab : public Lab {
@@ -61,6 +63,14 @@ class GimbalLab : public Lab {
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override { sweep_.setPlaying(false); }
 
+  // A ring taken by the pointer turns about its own axle, its angle following the pointer
+  // round that axle; Shift snaps to 5°. Only the whole rotation's rings (not in the
+  // step-through, whose rings stand at the turns made).
+  bool grab(const AppState& state, const Ray& ray) override;
+  void drag(AppState& state, const Ray& ray, bool snap) override;
+  void release() override { grabbed_.reset(); }
+  bool hover(const AppState& state, const std::optional<Ray>& ray) override;
+
   std::vector<Readout> readouts() const override;
   std::vector<LessonActivity> lessonActivities() override;
 
@@ -71,6 +81,16 @@ class GimbalLab : public Lab {
   // the step began.
   double togetherDeg_ = 0.0;
   double oppositeDeg_ = 0.0;
+  // The ring in the hand: which, the height along its axle of the point taken (the plane
+  // that point turns in), the direction to it then, and the ring's written angle then.
+  struct Grip {
+    int ring;
+    double height;
+    Eigen::Vector3d from;
+    double angleDeg;
+  };
+  std::optional<Grip> grabbed_;
+  int hovered_ = -1;
 };
 
 }  // namespace gimbal::labs::gimbal_lab
