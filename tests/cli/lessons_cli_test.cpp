@@ -77,14 +77,14 @@ TEST(LessonsPrint, TheWorksheetHasEveryQuestionAndNoAnswerTheKeyHasBoth) {
   const CommandResult sheet = runCommand(GIMBAL_LAB_EXE, {"lessons", "print"});
   ASSERT_EQ(sheet.exitCode, 0) << sheet.err;
   EXPECT_SAYS(sheet.out, "Gunner's mount\n==============\n\n1. 25° or 80°?\n\n");
-  EXPECT_SAYS(sheet.out, "23. A slow outer roll");
+  EXPECT_SAYS(sheet.out, "28. A slow outer roll");
   EXPECT_EQ(sheet.out.find("Effective DOF = 1"), std::string::npos);
   const CommandResult key =
       runCommand(GIMBAL_LAB_EXE, {"lessons", "print", "--answers", "--markdown"});
   ASSERT_EQ(key.exitCode, 0) << key.err;
   EXPECT_SAYS(key.out, "## Gunner's mount\n\n### 1. 25° or 80°?\n\n");
   EXPECT_SAYS(key.out, "> Effective DOF = 1 at e = 90.0°");
-  EXPECT_SAYS(key.out, "### 23. A slow outer roll");
+  EXPECT_SAYS(key.out, "### 28. A slow outer roll");
   EXPECT_EQ(key.out.find("{"), std::string::npos) << "a placeholder left unfilled";
 }
 

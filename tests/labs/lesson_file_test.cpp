@@ -239,7 +239,7 @@ TEST(Readouts, TheGimbalAxesDeterminantReadsTheSameInTheGimbalAndTheRatesLab) {
   EXPECT_EQ(formatted(det("gimbal", gimbal), ".4f"), "-0.9063");
 }
 
-// The shipped chapters: clean, in order, twenty-three steps, the same on disk (where CI's
+// The shipped chapters: clean, in order, twenty-eight steps, the same on disk (where CI's
 // `lessons check` reads them) as compiled in.
 TEST(ShippedLessons, EveryFileChecksCleanAndMatchesWhatIsCompiledIn) {
   Labs labs;
@@ -248,7 +248,7 @@ TEST(ShippedLessons, EveryFileChecksCleanAndMatchesWhatIsCompiledIn) {
     EXPECT_EQ(checkLessons(chapter, labs), std::vector<std::string>()) << chapter.file;
     steps += static_cast<int>(chapter.steps.size());
   }
-  EXPECT_EQ(steps, 23);
+  EXPECT_EQ(steps, 28);
   std::size_t onDisk = 0;
   for (const auto& entry : std::filesystem::directory_iterator(LESSONS_DIR)) {
     if (entry.path().extension() != ".toml") continue;

@@ -5,8 +5,10 @@
 #include <optional>
 #include <string>
 
+#include "core/attitude.hpp"
 #include "labs/control/control_lab.hpp"
 #include "labs/control/control_panel.hpp"
+#include "labs/control/control_run.hpp"
 #include "labs/control/control_scene.hpp"
 #include "labs/control/control_state.hpp"
 
@@ -59,8 +61,20 @@ std::vector<Readout> ControlLab::readouts() const {
                    }};
   };
   const auto orUndefined = [](const std::optional<double>& t) { return t ? *t : kUndefined; };
+  // dV/dt's terms at the time shown (core lyapunovTerms).
+  const auto termsNow = [this](const AppState& state) {
+    const ControlState& s = state.section<ControlState>();
+    const ControlRun& r = *run(s, s.law);
+    return lyapunovTerms(bodyOf(s), r.controller, r.sample(r.indexAt(s.time)).state);
+  };
   using R = const ControlRun&;
   return {
+      {"potential_rate", "", "dV/dt's potential part now, 2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt]", 0,
+       [termsNow](const AppState& s) { return termsNow(s).potentialRate; }},
+      {"stiffness_work", "", "ωᵀ of u's stiffness part now, −k·s·ωᵀε_e, which cancels it", 0,
+       [termsNow](const AppState& s) { return termsNow(s).stiffnessWork; }},
+      {"v_dot_now", "", "dV/dt now, what is left: −ωᵀK_dω", 0,
+       [termsNow](const AppState& s) { return termsNow(s).total(); }},
       {"law", "", "the control law, as the state file names it", 0,
        [](const AppState& s) { return std::string(lawName(s.section<ControlState>().law)); }},
       {"law_is_plain", "", "1 for the plain law u = −K_d ω − k ε_e, 0 for sign(η_e)", 0,

@@ -119,6 +119,16 @@ std::vector<Readout> RatesLab::readouts() const {
          [](S, R, X x) { return x.errEulerDeg; }),
       of("quaternion_error", "°", "how far the quaternion RK4 is off now", kErrors,
          [](S, R, X x) { return x.errRk4Deg; }),
+      of("rate_matrix_det", "", "det E of the rate matrix at the reference: −cos β for Z-Y-X", 0,
+         [](S s, R, X x) { return rateMatrix(s.sequence, x.referenceEuler.angles).determinant(); }),
+      of("axis_angle_error", "°", "how far the axis-angle RK4 is off now", kErrors,
+         [](S, R, X x) { return x.errAxisAngleDeg; }),
+      of("axis_angle_stop_time", "s",
+         "when the axis-angle RK4 stopped at φ = 0 (undefined: it did not)", kErrors,
+         [](S s, R, X x) {
+           return x.axisAngleFailedAt ? static_cast<double>(*x.axisAngleFailedAt) * s.stepSeconds
+                                      : kUndefined;
+         }),
   };
 }
 
