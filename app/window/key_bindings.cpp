@@ -39,6 +39,9 @@ const std::vector<KeyBinding>& keyBindings() {
       {GLFW_KEY_F9, false, "F9", Command::ToggleSidebarSide, false},
       {GLFW_KEY_N, false, "N", Command::NextStep, false},
       {GLFW_KEY_B, false, "B", Command::PreviousStep, false},
+      // What presentation clickers send.
+      {GLFW_KEY_PAGE_DOWN, false, "PageDown", Command::NextStep, false},
+      {GLFW_KEY_PAGE_UP, false, "PageUp", Command::PreviousStep, false},
       {GLFW_KEY_ENTER, false, "Enter", Command::Reveal, false},
       {GLFW_KEY_KP_ENTER, false, "Enter", Command::Reveal, false},
       {GLFW_KEY_U, false, "U", Command::TogglePanels, false},

@@ -9,6 +9,9 @@
 #include <random>
 #include <sstream>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "core/euler.hpp"
 #include "core/mount.hpp"
 #include "labs/gunner/gunner_scene.hpp"
@@ -99,6 +102,16 @@ TEST(KeyBindings, EveryCommandHasAKeyAndEveryKeyIsInTheHelpAndTheReadme) {
       EXPECT_EQ(window::findBinding(k.key, false), nullptr) << lab->name() << ": " << k.keys;
     }
   }
+}
+
+// A presentation clicker sends PageDown and PageUp: they step the lessons as N and B do.
+TEST(KeyBindings, APresentationClickerStepsTheLessons) {
+  ASSERT_NE(window::findBinding(GLFW_KEY_PAGE_DOWN, false), nullptr);
+  ASSERT_NE(window::findBinding(GLFW_KEY_PAGE_UP, false), nullptr);
+  EXPECT_EQ(window::findBinding(GLFW_KEY_PAGE_DOWN, false)->command,
+            window::findBinding(GLFW_KEY_N, false)->command);
+  EXPECT_EQ(window::findBinding(GLFW_KEY_PAGE_UP, false)->command,
+            window::findBinding(GLFW_KEY_B, false)->command);
 }
 
 TEST(KeyBindings, TheDigitsSnapOnlyToTheValuesTheLabHas) {
