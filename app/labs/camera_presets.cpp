@@ -48,4 +48,11 @@ scene::Camera autoSideTopCamera(CameraView view, const scene::Camera& base,
   return base;
 }
 
+bool followsState(const Lab& lab, CameraView view) {
+  for (const CameraPreset& preset : lab.cameraPresets()) {
+    if (preset.view == view) return preset.followsState;
+  }
+  return false;
+}
+
 }  // namespace gimbal::labs

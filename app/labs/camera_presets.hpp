@@ -17,4 +17,7 @@ std::vector<CameraPreset> autoSideTopPresets();
 scene::Camera autoSideTopCamera(CameraView view, const scene::Camera& base,
                                 const Eigen::Vector3f& centre, float distance);
 
+// Whether `lab`'s preset `view` is recomputed every frame from the state (the gunner's eye).
+bool followsState(const Lab& lab, CameraView view);
+
 }  // namespace gimbal::labs

@@ -27,6 +27,9 @@ void drawHelpOverlay(labs::Lab& lab, bool& open) {
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Mouse on the scene: left-drag orbits, right-drag pans, wheel zooms.");
+    ImGui::TextUnformatted(
+        "A part lit under the pointer (a ring, the gun, its aim) turns with it.");
+    ImGui::TextUnformatted("Shift snaps a turned part to 5°.");
     ImGui::TextUnformatted("Sliders: drag, or Ctrl+click to type an exact value.");
   }
   ImGui::End();

@@ -7,7 +7,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <utility>
 
+#include "labs/camera_presets.hpp"
 #include "window/camera_control.hpp"
 #include "window/window_app.hpp"
 
@@ -18,7 +20,10 @@ void WindowApp::onMouseButton(int button, int action) {
   showHint_ = false;
   if (action == GLFW_RELEASE) {
     if (button == dragButton_) dragButton_ = -1;
-    if (grabbing_) lab().release();
+    if (grabbing_) {
+      lab().release();
+      releaseHeldCamera();
+    }
     grabbing_ = false;
     return;
   }
@@ -28,7 +33,31 @@ void WindowApp::onMouseButton(int button, int action) {
   glfwGetCursorPos(window_->handle(), &lastX_, &lastY_);
   if (button == GLFW_MOUSE_BUTTON_LEFT && !lab().capturesInput()) {
     grabbing_ = lab().grab(state_, cursorRay());
+    if (grabbing_) holdCameraForGrab();
   }
+}
+
+void WindowApp::holdCameraForGrab() {
+  cameraBeforeGrab_ = CameraBeforeGrab{state_.camera, cameraView_};
+  state_.camera = lab().cameraFor(state_, frame_.scene.aspect());
+  cameraView_.reset();
+}
+
+void WindowApp::releaseHeldCamera() {
+  if (!cameraBeforeGrab_) return;
+  const CameraBeforeGrab before = *std::exchange(cameraBeforeGrab_, std::nullopt);
+  // The camera the old setting gives now, after what the hand moved.
+  const float aspect = frame_.scene.aspect();
+  scene::Camera now = before.camera.value_or(lab().autoCamera(state_, aspect));
+  if (before.view && labs::followsState(lab(), *before.view)) {
+    now = lab().presetCamera(*before.view, state_, aspect);
+  }
+  const scene::Camera& held = *state_.camera;
+  const float moved = (now.eye - held.eye).norm() + (now.target - held.target).norm() +
+                      (now.up - held.up).norm() + std::abs(now.fovYDegrees - held.fovYDegrees);
+  if (moved > 1e-4f * (held.eye - held.target).norm()) return;  // it stays where it is
+  state_.camera = before.camera;
+  cameraView_ = before.view;
 }
 
 std::optional<labs::Ray> WindowApp::dragRay() {

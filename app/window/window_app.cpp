@@ -13,6 +13,7 @@
 
 #include "files/atomic_file.hpp"
 #include "frame/frame_composer.hpp"
+#include "labs/camera_presets.hpp"
 #include "labs/panels.hpp"
 #include "labs/state_file.hpp"
 #include "text/printable.hpp"
@@ -28,13 +29,6 @@ constexpr float kBaseBigFontPixels = 44.0f;
 
 WindowApp* appOf(GLFWwindow* window) {
   return static_cast<WindowApp*>(glfwGetWindowUserPointer(window));
-}
-
-bool followsState(const labs::Lab& lab, labs::CameraView view) {
-  for (const labs::CameraPreset& preset : lab.cameraPresets()) {
-    if (preset.view == view) return preset.followsState;
-  }
-  return false;
 }
 
 }  // namespace
@@ -171,7 +165,7 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
     quality = forced.value_or(sceneMoving() ? SceneQuality::Moving : SceneQuality::Still);
     // Single-sampled unless still; only a still frame is ever saved (F12) or compared.
     target = quality == SceneQuality::Still ? framebuffer_.get() : movingFramebuffer_.get();
-    if (quality != SceneQuality::None && cameraView_ && followsState(lab(), *cameraView_)) {
+    if (quality != SceneQuality::None && cameraView_ && labs::followsState(lab(), *cameraView_)) {
       state_.camera = lab().presetCamera(*cameraView_, state_, frame_.scene.aspect());
     }
     return {target, quality != SceneQuality::None};

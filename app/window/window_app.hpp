@@ -171,6 +171,16 @@ class WindowApp {
 
   int dragButton_ = -1;
   bool grabbing_ = false;  // the left drag turns a part of the lab's (Lab::grab)
+  // The camera as it was set before a grab: the view holds still while a part is in the
+  // hand (the gunner's automatic camera would follow the gun the hand moves), and goes back
+  // to this after it if that would not move the view.
+  struct CameraBeforeGrab {
+    std::optional<scene::Camera> camera;
+    std::optional<labs::CameraView> view;
+  };
+  void holdCameraForGrab();
+  void releaseHeldCamera();
+  std::optional<CameraBeforeGrab> cameraBeforeGrab_;
   double lastX_ = 0.0, lastY_ = 0.0;
   int pendingFrames_ = kFramesAfterEvent;
   double lastTick_ = 0.0, nextAnimationFrame_ = 0.0;  // glfwGetTime seconds

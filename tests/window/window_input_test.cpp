@@ -6,6 +6,7 @@
 #include "labs/gimbal/gimbal_grab.hpp"
 #include "labs/gimbal/gimbal_lab.hpp"
 #include "labs/gimbal/gimbal_state.hpp"
+#include "labs/gunner/gunner_scene.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/panels.hpp"
 #include "labs/state_file.hpp"
@@ -272,6 +273,57 @@ TEST_F(WindowX11Input, DraggingTheOuterRingTurnsItByThePointersAngle) {
   EXPECT_EQ(after.betaDeg, 25.0);
   EXPECT_EQ(after.gammaDeg, -20.0);
   EXPECT_FALSE(after.turns < kAllTurns);
+  // The lab's automatic camera does not move with a ring: after the drag it is still the
+  // automatic camera, not one held where it stood.
+  EXPECT_FALSE(labs::loadStateFile(path("state.json"), AppState{}).camera.has_value());
+  quit(*app);
+}
+
+// A drag of the aim point over the zenith, 20° of sky from azimuth 135° to 315°: the ring
+// swings half a turn. The camera holds still while the aim is in the hand (the automatic one
+// follows the gun), and stays where it stood after.
+TEST_F(WindowX11Input, DraggingTheAimPointOverTheZenithSwingsTheRingHalfATurn) {
+  test::writeText(path("state.json"), R"({"scene": "gunner",
+    "gunner": {"azimuth": 135, "elevation": 80, "target": {"show": false}}, "panels": true})");
+  auto app = launch({"--state", path("state.json"), "--width", "1280", "--height", "720"});
+  const AppState state = labs::loadStateFile(path("state.json"), AppState{});
+  const labs::Lab& lab = labs::registry().of("gunner");
+  const labs::FrameLayout layout = labs::frameLayout(1280, 720, 1.0f, true, false);
+  const scene::Viewport& v = layout.scene;
+  const scene::Camera camera = lab.cameraFor(state, v.aspect());
+  const auto sight = [](double azimuthDeg) {
+    return GunnerMount{deg2rad(azimuthDeg), deg2rad(80.0)}.lineOfSight();
+  };
+  const Eigen::Quaterniond overTheTop = Eigen::Quaterniond::FromTwoVectors(sight(135), sight(315));
+  const auto pixelOf = [&](double part) {
+    const Eigen::Vector3d d = Eigen::Quaterniond::Identity().slerp(part, overTheTop) * sight(135);
+    Eigen::Vector2f pixel;
+    EXPECT_TRUE(render::projectToPixel(
+        camera, labs::gunner::kMountPosition + labs::gunner::kSkyRadius * d.cast<float>(), v.width,
+        v.height, pixel));
+    return std::pair<std::string, std::string>{std::to_string(std::lround(pixel.x() + v.x)),
+                                               std::to_string(std::lround(pixel.y() + v.y))};
+  };
+  std::vector<std::string> drag = {
+      "mousemove", "--window",  windowId_, pixelOf(0).first, pixelOf(0).second, "sleep",
+      "0.2",       "mousedown", "1"};
+  for (int k = 1; k <= 8; ++k) {
+    const auto [x, y] = pixelOf(k / 8.0);
+    drag.insert(drag.end(), {"sleep", "0.1", "mousemove", "--window", windowId_, x, y});
+  }
+  drag.insert(drag.end(), {"sleep", "0.2", "mouseup", "1"});
+  xdo(drag);
+  key("ctrl+s");
+  waitForLine(*app, "saved the state to");
+  const AppState after = labs::loadStateFile(path("state.json"), AppState{});
+  const GunnerState& gun = after.section<GunnerState>();
+  // Half a turn either way round: the path passes the zenith to one side or the other by a
+  // pixel, about 0.1° of sky and a degree or two of azimuth here.
+  EXPECT_NEAR(std::abs(gun.azimuthDeg - 135.0), 180.0, 2.0);
+  EXPECT_NEAR(gun.elevationDeg, 80.0, 0.5);
+  ASSERT_TRUE(after.camera.has_value());
+  EXPECT_LT((after.camera->eye - camera.eye).norm(), 1e-3f);
+  EXPECT_LT((after.camera->target - camera.target).norm(), 1e-3f);
   quit(*app);
 }
 

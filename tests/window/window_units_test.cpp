@@ -14,6 +14,7 @@
 
 #include "core/euler.hpp"
 #include "core/mount.hpp"
+#include "labs/gunner/gun_grab.hpp"
 #include "labs/gunner/gunner_scene.hpp"
 #include "labs/gunner/gunner_state.hpp"
 #include "labs/lessons.hpp"
@@ -53,10 +54,10 @@ TEST(CameraControl, DraggingOnTheAimPointGivesTheLineOfSight) {
   ASSERT_TRUE(render::projectToPixel(
       camera, labs::gunner::kMountPosition + labs::gunner::kSkyRadius * d.cast<float>(), 1280, 720,
       pixel));
-  const auto sky = labs::gunner::skyDirection(
-      camera.eye, window::pixelRay(camera, pixel.x(), pixel.y(), 1280, 720), d);
-  ASSERT_TRUE(sky.has_value());
-  EXPECT_GT(sky->normalized().dot(d), std::cos(deg2rad(0.1)));
+  const Eigen::Vector3d sky = labs::gunner::skyDirection(
+      camera.eye, window::pixelRay(camera, pixel.x(), pixel.y(), 1280, 720), d,
+      labs::gunner::kSkyRadius);
+  EXPECT_GT(sky.normalized().dot(d), std::cos(deg2rad(0.1)));
 }
 
 // The README's key table: the first column of its "| Key | Action |" rows.

@@ -24,11 +24,16 @@ const std::vector<SweepKey> kElevationSweep = {{0, 0}, {3, 90}, {4, 90}, {7, 0},
 
 class GunnerView : public LabView {
  public:
-  GunnerView(const GunnerState& state, Readouts hidden, std::optional<AimFeedback> feedback)
-      : state_(state), mount_(mountOf(state)), hidden_(hidden), feedback_(feedback) {}
+  GunnerView(const GunnerState& state, Readouts hidden, std::optional<AimFeedback> feedback,
+             bool aimLit)
+      : state_(state),
+        mount_(mountOf(state)),
+        hidden_(hidden),
+        feedback_(feedback),
+        aimLit_(aimLit) {}
 
   scene::Scene scene(const scene::Camera& camera) const override {
-    return buildScene(state_, camera, feedback_, hidden_ & (kDofReadout | kRateFactor));
+    return buildScene(state_, camera, feedback_, hidden_ & (kDofReadout | kRateFactor), aimLit_);
   }
   void drawReadout(const ui::PanelStyle& style) const override {
     gunner::drawReadout(state_, mount_, style, hidden_);
@@ -39,6 +44,7 @@ class GunnerView : public LabView {
   GunnerMount mount_;
   Readouts hidden_;
   std::optional<AimFeedback> feedback_;
+  bool aimLit_;
 };
 
 }  // namespace
@@ -82,7 +88,8 @@ void GunnerLab::validate(const AppState& state) const {
 std::unique_ptr<LabView> GunnerLab::view(const AppState& state) const {
   std::optional<AimFeedback> feedback;
   if (exercise.set()) feedback = AimFeedback{exercise.errorDeg(), exercise.lost()};
-  return std::make_unique<GunnerView>(state.section<GunnerState>(), concealed(), feedback);
+  return std::make_unique<GunnerView>(state.section<GunnerState>(), concealed(), feedback,
+                                      grabbed_ || hovered_);
 }
 
 void GunnerLab::drawControls(AppState& state, ui::Widgets& widgets) const {
@@ -186,6 +193,40 @@ std::vector<AppState> GunnerLab::playFrames(const AppState& state, double fps) c
   return sweepFrames(state, kElevationSweep, parameters()[1].field, fps);
 }
 
+bool GunnerLab::grab(const AppState& state, const Ray& ray) {
+  if (exercise.running()) return false;
+  const GunnerMount mount = mountOf(state.section<GunnerState>());
+  const std::optional<double> radius = lineOfSightUnder(mount, ray);
+  if (!radius) return false;
+  stop();  // the sweep and the slide would move what the hand holds
+  grabbed_ = Grip{SphereHold(*radius, ray, mount.lineOfSight()), mount.lineOfSight()};
+  return true;
+}
+
+void GunnerLab::drag(AppState& state, const Ray& ray, bool snap) {
+  if (!grabbed_) return;
+  GunnerState& s = state.section<GunnerState>();
+  const Eigen::Vector3d now = grabbed_->hold.move(ray);
+  const Eigen::Vector3d sight = draggedLineOfSight(grabbed_->start, grabbed_->hold, now);
+  const GunnerMount aim = aimAt(sight, deg2rad(s.azimuthDeg)).mount;
+  // The turn of the ring the drag asks for, not another way round to the same azimuth: the
+  // slider moves with the ring.
+  s.azimuthDeg += rad2deg(wrapAngle(aim.azimuth - deg2rad(s.azimuthDeg)));
+  s.elevationDeg = rad2deg(aim.elevation);
+  if (snap) {
+    s.azimuthDeg = 5.0 * std::round(s.azimuthDeg / 5.0);
+    s.elevationDeg = 5.0 * std::round(s.elevationDeg / 5.0);
+  }
+}
+
+bool GunnerLab::hover(const AppState& state, const std::optional<Ray>& ray) {
+  const bool now = ray && !exercise.running() &&
+                   lineOfSightUnder(mountOf(state.section<GunnerState>()), *ray).has_value();
+  const bool changed = now != hovered_;
+  hovered_ = now;
+  return changed;
+}
+
 void GunnerLab::step(AppState& state, double dt, const StepInput& input) {
   GunnerState& s = state.section<GunnerState>();
   if (sweep_.playing()) s.elevationDeg = sweepValue(kElevationSweep, sweep_.advance(dt));
@@ -203,7 +244,8 @@ void GunnerLab::step(AppState& state, double dt, const StepInput& input) {
   }
   AimCommand command;
   const std::optional<Eigen::Vector3d> sky =
-      input.drag ? skyDirection(input.drag->origin, input.drag->direction, mountOf(s).lineOfSight())
+      input.drag ? std::optional(skyDirection(input.drag->origin, input.drag->direction,
+                                              mountOf(s).lineOfSight(), kSkyRadius))
                  : std::nullopt;
   if (autoGunner) {
     command.pointAt = true;

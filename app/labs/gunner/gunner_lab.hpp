@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "labs/gunner/aim_exercise.hpp"
+#include "labs/gunner/gun_grab.hpp"
 #include "labs/lab.hpp"
 #include "labs/sweep.hpp"
 
@@ -33,7 +34,9 @@ class GunnerLab : public Lab {
   void setPlaying(AppState& state, bool playing) override;
   // Space plays a try-to-aim pass once one is set up (T), else the sweep.
   bool playing() const override { return sweep_.playing() || exercise.running(); }
-  const char* playNoun(const AppState&) const override { return exercise.ready() ? "pass" : "sweep"; }
+  const char* playNoun(const AppState&) const override {
+    return exercise.ready() ? "pass" : "sweep";
+  }
   const char* playDescription() const override {
     return "the sweep, elevation 0° → 90° → 0°; or the try-to-aim pass once one is set up (T)";
   }
@@ -43,6 +46,15 @@ class GunnerLab : public Lab {
   std::vector<AppState> playFrames(const AppState& state, double fps) const override;
   void step(AppState& state, double dt, const StepInput& input) override;
   void stop() override;
+
+  // The aim point or the gun's barrel, taken by the pointer, turns the line of sight about
+  // the pivot as the pointer moves; the mount follows (aimAt, the azimuth kept where the
+  // aim passes the zenith) within its elevation range; Shift snaps both angles to 5°.
+  // Not while a try-to-aim pass runs: its drags aim at the ring's rate limits.
+  bool grab(const AppState& state, const Ray& ray) override;
+  void drag(AppState& state, const Ray& ray, bool snap) override;
+  void release() override { grabbed_.reset(); }
+  bool hover(const AppState& state, const std::optional<Ray>& ray) override;
 
   std::vector<Readout> readouts() const override;
   std::vector<LessonActivity> lessonActivities() override;
@@ -65,6 +77,13 @@ class GunnerLab : public Lab {
   double slideSeconds_ = 0.0;
   // How long each arrow (x: ← →, y: ↑ ↓) has been held, for slewFraction.
   Eigen::Vector2d heldSeconds_ = Eigen::Vector2d::Zero();
+  // The line of sight in the hand: the point taken on it, and where it pointed then.
+  struct Grip {
+    SphereHold hold;
+    Eigen::Vector3d start;
+  };
+  std::optional<Grip> grabbed_;
+  bool hovered_ = false;
 };
 
 }  // namespace gimbal::labs::gunner

@@ -118,25 +118,6 @@ Camera autoCamera(const GunnerState& state, float aspect) {
   return scene::framePoints(subject, direction, aspect);
 }
 
-std::optional<Eigen::Vector3d> skyDirection(const Eigen::Vector3f& origin,
-                                            const Eigen::Vector3f& direction,
-                                            const Eigen::Vector3d& gun) {
-  const Eigen::Vector3d dir = direction.normalized().cast<double>();
-  const Eigen::Vector3d from = (origin - kMountPosition).cast<double>();
-  // |from + t·dir|² = R²: a ray from outside the sphere meets it twice, and both points
-  // lie under the mouse; the one nearer the gun's direction keeps a drag continuous.
-  const double b = from.dot(dir);
-  const double c = from.squaredNorm() - double(kSkyRadius) * kSkyRadius;
-  const double discriminant = b * b - c;
-  if (discriminant < 0.0) return std::nullopt;
-  std::optional<Eigen::Vector3d> best;
-  for (const double t : {-b - std::sqrt(discriminant), -b + std::sqrt(discriminant)}) {
-    const Eigen::Vector3d p = from + t * dir;
-    if (t > 0.0 && (!best || p.dot(gun) > best->dot(gun))) best = p;
-  }
-  return best;
-}
-
 namespace {
 
 // The target's label: its name, or during a pass how well the gun holds it.
@@ -156,7 +137,7 @@ Label targetLabel(const Vector3f& where, const std::optional<AimFeedback>& feedb
 }  // namespace
 
 Scene buildScene(const GunnerState& state, const Camera& camera,
-                 const std::optional<AimFeedback>& feedback, bool numbersConcealed) {
+                 const std::optional<AimFeedback>& feedback, bool numbersConcealed, bool aimLit) {
   const Models& lib = models();
   Scene scene;
   scene.camera = camera;
@@ -181,9 +162,11 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   Material metal;
   metal.specular = 0.7f;
   metal.shininess = 48.0f;
+  Material gunMetal = metal;
+  if (aimLit) gunMetal.emissive = 0.45f;
   scene.meshes.push_back({lib.biplane, placement(Eigen::Matrix3d::Identity(), pivot), paint});
   scene.meshes.push_back({lib.mountRing, placement(ringFrame, pivot), metal});
-  scene.meshes.push_back({lib.gun, placement(gunFrame, pivot), metal});
+  scene.meshes.push_back({lib.gun, placement(gunFrame, pivot), gunMetal});
 
   // Axes and the line of sight, on top of everything.
   LineBatch azimuthAxis = batch(kTagAzimuthAxis, 3.0f, false);
@@ -216,13 +199,13 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   glow.emissive = 1.0f;
   scene.meshes.push_back({lib.marker, placement(Eigen::Matrix3d::Identity(), aim), glow});
   const Vector3f tangentUp = gunUp.cast<float>(), tangentSide = side.cast<float>();
-  LineBatch aimMark = batch(kTagAimMark, 2.0f, false);
+  LineBatch aimMark = batch(kTagAimMark, aimLit ? 4.0f : 2.0f, false);
   std::vector<Vector3f> circle;
   for (int i = 0; i < 32; ++i) {
     const float t = 2 * static_cast<float>(kPi) * static_cast<float>(i) / 32;
     circle.push_back(aim + 0.7f * (std::cos(t) * tangentSide + std::sin(t) * tangentUp));
   }
-  loop(aimMark, circle, kEllipseColor);
+  loop(aimMark, circle, aimLit ? Vector4f(1, 1, 1, 1) : kEllipseColor);
   scene.lines.push_back(std::move(aimMark));
 
   // The velocity ellipse: J applied to the unit circle of joint rates (ȧ, ė), semi-axes

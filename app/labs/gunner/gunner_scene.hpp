@@ -45,18 +45,11 @@ struct AimFeedback {
 };
 
 // With `numbersConcealed` (a lesson asks for the rate factor or the DOF) the velocity
-// ellipse's caption carries no number: its σ2 = cos e would answer.
+// ellipse's caption carries no number: its σ2 = cos e would answer. `aimLit`: the pointer
+// is over the aim point or the gun (or holds them), which then glow.
 scene::Scene buildScene(const GunnerState& state, const scene::Camera& camera,
                         const std::optional<AimFeedback>& feedback = std::nullopt,
-                        bool numbersConcealed = false);
-
-// Where a ray from `origin` along `direction` meets the sky sphere (centre kMountPosition,
-// radius kSkyRadius), as a direction from the pivot: of the two points, the one nearer
-// the `gun`'s direction; none if it misses the sphere. What a drag on the sky points the
-// gun at.
-std::optional<Eigen::Vector3d> skyDirection(const Eigen::Vector3f& origin,
-                                            const Eigen::Vector3f& direction,
-                                            const Eigen::Vector3d& gun);
+                        bool numbersConcealed = false, bool aimLit = false);
 
 // From behind and beside the gun, as close as the aircraft, the gun, the aim point with
 // its velocity ellipse and the target all fit a viewport of `aspect`.

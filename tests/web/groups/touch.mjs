@@ -1,6 +1,7 @@
 // Touch, as a phone or tablet gives it: the page (index.html) turns one finger into the left
 // mouse button and two into the right button's drag, their spreading into the wheel. One
-// finger drags the elevation slider and orbits the scene; spreading two fingers zooms in.
+// finger drags the elevation slider, orbits the scene and takes the gun's aim point to aim;
+// spreading two fingers zooms in.
 // The fingers go to a page with touch emulated, through the browser's protocol (touchScreen).
 import {BROWSERS, VIEWPORT, dismissHint, openPage, pageState, pageWidgets, screenshot,
         sendInput, settle} from "../browser.mjs";
@@ -117,6 +118,39 @@ export default async function touch({browser, browserName, siteUrl, check, log})
     check(near < far, `spreading two fingers moved the eye from ${far.toFixed(2)} to ` +
                       `${near.toFixed(2)} from its target: it zoomed out`);
   }
+  check(page.problems.length === 0, page.problems.join("; "));
+  await page.close();
+  await aimByFinger({browser, browserName, siteUrl, check, log});
+}
+
+// One finger on the aim point, dragged up the screen: the gun rises after it (Lab::grab
+// through the same input code as the window's mouse), and the camera holds still. The camera
+// looks straight at the aim point, so it is at the scene's centre; it faces the camera, so
+// up the screen is up the sky (about 13° for 120 px here, with some azimuth).
+async function aimByFinger({browser, browserName, siteUrl, check, log}) {
+  const d = [-0.6409, 0.6409, 0.4226];  // the line of sight at azimuth 135°, elevation 25°
+  const aim = [9 * d[0], 9 * d[1], 40 + 9 * d[2]];  // the sky's radius, the pivot's height
+  const camera = {eye: [-20.4, 1.78, 54.3], target: aim, up: [0, 0, 1], fov: 40};
+  const state = {scene: "gunner", camera,
+                 gunner: {azimuth: 135, elevation: 25, target: {show: false}}};
+  const page = await openPage(
+      browser, `${siteUrl}index.html#state=${Buffer.from(JSON.stringify(state)).toString("base64url")}`,
+      {viewport: {...VIEWPORT, hasTouch: true, isMobile: false}});
+  await settle(page);
+  await dismissHint(page);
+  const screen = await touchScreen(page, BROWSERS[browserName].protocol);
+  const shot = await screenshot(page);
+  const [cx, cy] = [(panelRight(shot) + shot.width) / 2, shot.height / 2];
+  const before = await pageState(page);
+  await gesture(page, screen, [[cx, cy]], [[cx, cy - 120]]);
+  const after = await pageState(page);
+  log(`aim point dragged up 120 px: elevation ${before.gunner.elevation}° → ` +
+      `${after.gunner.elevation.toFixed(1)}°, azimuth ${after.gunner.azimuth.toFixed(1)}°`);
+  check(after.gunner.elevation > before.gunner.elevation + 5,
+        `a finger dragging the aim point 120 px up the screen left the elevation at ` +
+        `${after.gunner.elevation}° (from ${before.gunner.elevation}°)`);
+  const still = jsonDifference(before.camera, after.camera, 1e-4, "camera");
+  check(still === null, `dragging the aim point moved the camera: ${still}`);
   check(page.problems.length === 0, page.problems.join("; "));
   await page.close();
 }
