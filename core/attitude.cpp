@@ -57,6 +57,7 @@ LyapunovTerms lyapunovTerms(const RigidBody& body, const AttitudeController& c,
   const Eigen::Vector3d gyro = w.cross(body.inertia * w);
   const Eigen::Vector4d qeRate = quaternionRate(qe, w);  // (ε̇_e, η̇_e)
   LyapunovTerms t;
+  t.target = target;
   t.kineticRate = w.dot(u - gyro);
   t.gyroscopic = w.dot(gyro);
   t.powerOfU = w.dot(u);

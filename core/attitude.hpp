@@ -46,6 +46,7 @@ double lyapunovRate(const AttitudeController& c, const AttitudeState& s);
 // (eq. 9 for q_e, the desired attitude fixed) make the bracket ½·s·ωᵀε_e; u's −k·s·ε_e
 // cancels it, leaving −ωᵀK_dω.
 struct LyapunovTerms {
+  double target;         // s, the η_e the law steers to: 1 for the plain law, else ±1
   double kineticRate;    // ωᵀIω̇
   double gyroscopic;     // ωᵀ(ω×Iω), 0 to rounding
   double powerOfU;       // ωᵀu

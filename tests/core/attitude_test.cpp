@@ -267,6 +267,8 @@ TEST(LyapunovTerms, TheStiffnessCancelsLeavingTheDamping) {
       const LyapunovTerms t = lyapunovTerms(body, c, s);
       const EulerParams qe = errorQuaternion(s.q, c.desired);
       const double target = targetEta(c, qe);
+      EXPECT_EQ(t.target, signEta ? (qe.eta < 0 ? -1.0 : 1.0) : 1.0);
+      EXPECT_EQ(t.target, target);
       EXPECT_NEAR(t.gyroscopic, 0.0, 1e-14);
       EXPECT_NEAR(t.potentialRate, c.k * target * s.omega.dot(qe.eps), 1e-13);
       EXPECT_NEAR(t.powerOfU, t.damping + t.stiffnessWork, 1e-13);

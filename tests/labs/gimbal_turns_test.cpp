@@ -8,6 +8,7 @@
 #include "labs/gimbal/gimbal_state.hpp"
 #include "labs/registry.hpp"
 #include "labs/state_file.hpp"
+#include "state_error.hpp"
 
 namespace gimbal::labs::gimbal_lab {
 namespace {
@@ -19,14 +20,7 @@ AppState stepThrough(double turns) {
   return s;
 }
 
-std::string errorOf(const std::string& section) {
-  try {
-    labs::stateFromJson(R"({"gimbal": )" + section + "}", AppState{});
-  } catch (const StateError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& section) { return test::stateErrorOf("gimbal", section); }
 
 // The lab's own key `keys` ("T", "Shift+T") applied to `s`.
 void press(GimbalLab& lab, AppState& s, const std::string& keys) {

@@ -11,6 +11,7 @@
 #include "labs/state_file.hpp"
 #include "lesson_step.hpp"
 #include "state/presets.hpp"
+#include "state_error.hpp"
 
 namespace gimbal::labs::interpolate {
 namespace {
@@ -36,12 +37,7 @@ const scene::LineBatch* batchTagged(const scene::Scene& s, const std::string& ta
 }
 
 std::string errorOf(const std::string& section) {
-  try {
-    labs::stateFromJson(R"({"interpolate": )" + section + "}", AppState{});
-  } catch (const StateError& e) {
-    return e.what();
-  }
-  return "";
+  return test::stateErrorOf("interpolate", section);
 }
 
 TEST(InterpolateState, EveryFieldRoundTripsThroughTheStateFile) {

@@ -12,6 +12,7 @@
 #include "lesson_step.hpp"
 #include "scene/models.hpp"
 #include "state/presets.hpp"
+#include "state_error.hpp"
 
 namespace gimbal::labs::platform {
 namespace {
@@ -22,14 +23,7 @@ AppState preset(const char* name) { return labs::stateFromJson(presetJson(name),
 
 PlatformModel modelOf(const AppState& s) { return PlatformLabView::of(*lab().view(s)); }
 
-std::string errorOf(const std::string& section) {
-  try {
-    labs::stateFromJson(R"({"platform": )" + section + "}", AppState{});
-  } catch (const StateError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& section) { return test::stateErrorOf("platform", section); }
 
 TEST(PlatformState, EveryFieldRoundTripsThroughTheStateFile) {
   AppState s;

@@ -12,20 +12,14 @@
 #include "labs/state_file.hpp"
 #include "scene/euler_gimbal.hpp"
 #include "state/presets.hpp"
+#include "state_error.hpp"
 
 namespace gimbal::labs::rates {
 namespace {
 
 AppState preset(const char* name) { return labs::stateFromJson(presetJson(name), AppState{}); }
 
-std::string errorOf(const std::string& section) {
-  try {
-    labs::stateFromJson(R"({"rates": )" + section + "}", AppState{});
-  } catch (const StateError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string errorOf(const std::string& section) { return test::stateErrorOf("rates", section); }
 
 void expectSameBits(const RateSample& a, const RateSample& b) {
   EXPECT_EQ(a.step, b.step);

@@ -106,14 +106,12 @@ void lyapunovDerivation(const ControlModel& m) {
   const ControlRun& run = *m.run;
   const AttitudeState& state = m.now().state;
   const LyapunovTerms t = lyapunovTerms(bodyOf(m.state), run.controller, state);
-  // s: the equilibrium η_e the law steers to, 1 for the plain law.
-  const double s = targetEta(run.controller, errorQuaternion(state.q, run.controller.desired));
   // d/dt rather than a dot: ImGui draws a combining dot at one height, over ω like an accent.
   // Wrapped between terms, so that no row is wider than the sidebar at any font scale.
   wrapped(kWhite,
           "dV/dt = ωᵀI dω/dt + 2k[ε_eᵀ dε_e/dt + (η_e − s) dη_e/dt], s = %+.0f, the η_e the law "
           "steers to",
-          s);
+          t.target);
   wrapped(kWhite, "ωᵀI dω/dt = ωᵀu − ωᵀ(ω×Iω) = %.3g − %.1g", t.powerOfU, std::abs(t.gyroscopic));
   wrapped(kWhite, "ωᵀu = −ωᵀK_dω − k·s·ωᵀε_e = %.3g + %.3g", t.damping + 0.0,
           t.stiffnessWork + 0.0);

@@ -81,7 +81,6 @@ std::string factorsText(const SequenceTurns& t, int count, const char* letter, c
 // notes' Q and Q̄ (docs/math.md §3, composition); at lock, before turn 3, what the lock does
 // to the turns.
 void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hidden) {
-  const SequenceTurns t = SequenceTurns::of(model.sequence, model.angles);
   const double made = state.turns;
   const int whole = static_cast<int>(std::floor(made));
   const int count = std::min(3, static_cast<int>(std::ceil(made)));  // factors with an angle
@@ -91,27 +90,28 @@ void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hid
     ImGui::TextColored(kQuestion, "turn by turn: %d of 3 made, turn %d at %.0f %%", whole,
                        whole + 1, 100.0 * (made - whole));
   }
+  // The turns made as a sequence of their own: the later angles zero, the current one the
+  // fraction through, so its products after `count` turns are the partial ones.
   const Eigen::Vector3d turned = anglesAfterTurns(model.angles, made);
+  const SequenceTurns partial = SequenceTurns::of(model.sequence, turned);
   if (count == 0) {
     ImGui::Text("no turn made: R = 1, q = (0, 0, 0, 1)");
   } else {
-    ImGui::Text("R = %s = %s", factorsText(t, count, "R", "·").c_str(),
-                factorsText(t, count, "R", "·", &turned).c_str());
+    ImGui::Text("R = %s = %s", factorsText(partial, count, "R", "·").c_str(),
+                factorsText(partial, count, "R", "·", &turned).c_str());
   }
-  numberTable("partial R", eulerToMatrix(model.sequence, turned), 4);
-  const EulerParams q = fromEuler(model.sequence, turned);
+  numberTable("partial R", partial.after[static_cast<std::size_t>(count)], 4);
+  const EulerParams& q = partial.productAfter[static_cast<std::size_t>(count)];
   if (count > 0) {
-    ImGui::Text("q = %s", factorsText(t, count, "q", " ⊗ ").c_str());
+    ImGui::Text("q = %s", factorsText(partial, count, "q", " ⊗ ").c_str());
     quaternionText("  ", q);
   }
   if (count >= 2) {
     // The last factor's product: A ⊗ B = Q(B)·A = Q̄(A)·B.
     const int last = count - 1;
-    const Eigen::Vector3d before = anglesAfterTurns(model.angles, last);
-    const EulerParams so_far = fromEuler(model.sequence, before);
-    const EulerParams factor = EulerParams::fromAxisAngle(
-        Eigen::Vector3d::Unit(t.sequence.axes[static_cast<std::size_t>(last)]), turned[last]);
-    const bool intrinsic = t.sequence.intrinsic;
+    const EulerParams& so_far = partial.productAfter[static_cast<std::size_t>(last)];
+    const EulerParams& factor = partial.factor[static_cast<std::size_t>(last)];
+    const bool intrinsic = model.sequence.intrinsic;
     const EulerParams& left = intrinsic ? so_far : factor;
     const EulerParams& right = intrinsic ? factor : so_far;
     const std::string p = "P" + std::to_string(last);
