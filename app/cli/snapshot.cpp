@@ -53,6 +53,7 @@ struct SnapshotOptions {
   int height = 720;
   bool noUi = false;
   bool highContrast = false;
+  std::optional<float> scale;
   std::string backend = "auto";
   std::string output;
   std::string sweep;
@@ -210,26 +211,31 @@ void checkParentDirectory(const std::string& path) {
 
 class Snapshotter {
  public:
-  Snapshotter(backends::Backend backend, bool highContrast) : highContrast_(highContrast) {
+  // `scale`: the window's font scale (--scale, Ctrl +/−): the body font 20·scale px.
+  Snapshotter(backends::Backend backend, bool highContrast, float scale = 1.0f)
+      : highContrast_(highContrast), scale_(scale) {
     std::string error;
-    renderer_ = render::HeadlessRenderer::create(backend, error);
+    render::OverlayOptions fonts;
+    fonts.fontPixels *= scale;
+    fonts.bigFontPixels *= scale;
+    renderer_ = render::HeadlessRenderer::create(backend, error, fonts);
     if (!renderer_) throw RuntimeFailure(error);
   }
 
-  // The window's frame of `state` (frame/frame_composer.hpp), at the window's default font
-  // and side (the body font is 20 px: unit 1).
+  // The window's frame of `state` (frame/frame_composer.hpp), at the window's side and the
+  // font scale (1: the body font is 20 px).
   render::Image render(const AppState& state, int width, int height) {
     frame::FrameSpec spec;
     spec.width = width;
     spec.height = height;
-    spec.uiUnit = 1.0f;
+    spec.uiUnit = scale_;
     spec.highContrast = highContrast_;
     spec.settle = true;
     frame::FrameHooks hooks;
     hooks.panels = [this](const labs::FrameLayout& layout, AppState& shown,
                           const labs::LabView& view) {
       if (!shown.showPanels) return false;
-      if (highContrast_) ui::applyTheme(true, 1.0f);
+      if (highContrast_ || scale_ != 1.0f) ui::applyTheme(highContrast_, scale_);
       labs::drawPanels(layout, shown, view, render::Overlay::bigFont());
       return false;
     };
@@ -250,6 +256,7 @@ class Snapshotter {
  private:
   std::unique_ptr<render::HeadlessRenderer> renderer_;
   bool highContrast_;
+  float scale_;
 };
 
 // The frames as one animated GIF at -o: rendered one after another, each taken into the
@@ -288,6 +295,7 @@ void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
   if (opt.output.empty())
     throw UsageError("snapshot needs -o OUT.png (or a directory with --sweep)");
   for (int size : {opt.width, opt.height}) checkImageSize(size);
+  checkFontScale(opt.scale);
   backends::Backend backend;
   if (!backends::parseBackend(opt.backend, backend)) {
     throw UsageError("unknown backend " + quoteValue(opt.backend) + "; valid: osmesa, egl, auto");
@@ -358,7 +366,7 @@ void runSnapshot(const SnapshotOptions& opt, CommandMode mode) {
   }
   if (mode == CommandMode::kCheckOnly) return;
 
-  Snapshotter snapshotter(backend, opt.highContrast);
+  Snapshotter snapshotter(backend, opt.highContrast, opt.scale.value_or(1.0f));
   if (gif) {
     writeGif(snapshotter, frames, opt);
     return;
@@ -409,6 +417,8 @@ void addSnapshotCommand(CLI::App& app, CommandMode mode) {
   cmd->add_flag("--no-ui", opt->noUi, "leave out the ImGui panels");
   cmd->add_flag("--high-contrast", opt->highContrast,
                 "the window's high-contrast theme (H): dark sky, opaque lines, boxed labels");
+  cmd->add_option("--scale", opt->scale,
+                  "the window's font scale for projectors, 0.5..3 (default 1: 20 px text)");
   cmd->add_option("--backend", opt->backend, "osmesa | egl | auto (default: OSMesa, then EGL)");
   cmd->add_option("-o,--output", opt->output,
                   "the PNG to write; with --sweep a directory of PNGs, or an animated GIF "

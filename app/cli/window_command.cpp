@@ -89,9 +89,7 @@ void runWindowCommand(const Options& opt) {
   for (const auto& size : {opt.width, opt.height}) {
     if (size) checkImageSize(*size);
   }
-  if (opt.scale && !(*opt.scale >= window::kMinFontScale && *opt.scale <= window::kMaxFontScale)) {
-    throw UsageError("--scale must be within 0.5..3");
-  }
+  checkFontScale(opt.scale);
   checkCount("--frames", opt.frames, kMinFrames);
   checkCount("--bench-frames", opt.benchFrames, 1);
   if (opt.frames.has_value() != opt.screenshot.has_value()) {

@@ -121,7 +121,7 @@ std::string Lessons::prose(const Prose& prose, const AppState& state) const {
 
 bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   bool changed = false;
-  if (!ImGui::CollapsingHeader("Lessons", &open, ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (!ui::collapsingHeader("Lessons", &open, ImGuiTreeNodeFlags_DefaultOpen)) {
     if (!open) {
       close();
       changed = true;  // what was hidden shows again
@@ -184,7 +184,7 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
     previous(state);
     changed = true;
   }
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::buttonWidth("set up again"));
   if (ImGui::Button("set up again")) {
     go(step_, state);
     changed = true;

@@ -1,5 +1,7 @@
 #include "labs/panels.hpp"
 
+#include <imgui_internal.h>  // the window's content extent, for PanelResult::overflowPx
+
 #include <algorithm>
 #include <string>
 
@@ -16,14 +18,14 @@ constexpr float kSidebarWidth = 520.0f;
 constexpr float kMaxSidebarShare = 0.42f;
 
 void button(PanelResult& result, const char* label, Command command, bool sameLine = true) {
-  if (sameLine) ImGui::SameLine();
+  if (sameLine) ui::sameLineIfFits(ui::buttonWidth(label));
   if (ImGui::Button(label)) result.commands.push_back(command);
 }
 
 // A collapsible section, open at first.
 bool section(const char* title) {
   ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-  return ImGui::CollapsingHeader(title);
+  return ui::collapsingHeader(title);
 }
 
 void scenePicker(AppState& state, const Labs& labs, PanelResult& result) {
@@ -118,6 +120,12 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
       result.changed |= options.lessons(*options.lessonsOpen);
     }
     drawControls(state, labs, options, result);
+    // The rows' extent this frame, against the width they have beside a vertical scrollbar
+    // (the work rectangle would widen to the rows: the window scrolls sideways).
+    const ImGuiWindow* window = ImGui::GetCurrentWindow();
+    const float rows = window->DC.CursorMaxPos.x - window->DC.CursorStartPos.x;
+    const float room = window->InnerRect.GetWidth() - 2.0f * window->WindowPadding.x;
+    result.overflowPx = std::max(0.0f, rows - room);
   }
   ImGui::End();
   return result;

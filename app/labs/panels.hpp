@@ -45,6 +45,9 @@ struct PanelOptions {
 struct PanelResult {
   bool changed = false;  // a control edited the state
   std::vector<ui::Command> commands;
+  // How far the widest row reaches past the sidebar's inner edge, pixels; 0 when every row
+  // fits. A row that does not is cut, and scrolls the sidebar sideways.
+  float overflowPx = 0.0f;
 };
 
 // The sidebar at `layout`: readouts from `view` (the view of `state`), controls editing

@@ -51,9 +51,9 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
           const std::vector<PlotSeries>& series) {
   const float u = uiUnit();
   const float width = options.size.x > 0 ? options.size.x * u : ImGui::GetContentRegionAvail().x;
-  const ImVec2 size(width, options.size.y * u);
+  // The frame's own height; the title and legend lines above it add to the item's.
+  const float baseHeight = options.size.y * u;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::Dummy(size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const float textHeight = ImGui::GetTextLineHeight();
 
@@ -62,7 +62,7 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
   // Ticks: the ends, and on a log axis the decades between, as many as fit a label each.
   std::vector<double> ticks = {range.min, range.max};
   if (options.logY) {
-    const double room = (size.y - 3 * textHeight) / (1.2 * textHeight);  // labels that fit
+    const double room = (baseHeight - 3 * textHeight) / (1.2 * textHeight);  // labels that fit
     const double every = std::max(1.0, std::ceil((y1 - y0) / std::max(room - 1.0, 1.0)));
     for (double d = std::ceil(y0) + every; d < y1 - 0.5 * every; d += every) {
       ticks.push_back(std::pow(10.0, d));
@@ -74,8 +74,25 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
     formatTick(label, sizeof label, t, options.logY);
     labelWidth = std::max(labelWidth, ImGui::CalcTextSize(label).x);
   }
-  const float left = origin.x + labelWidth + 8 * u, right = origin.x + size.x - 8 * u;
-  const float top = origin.y + textHeight + 4 * u, bottom = origin.y + size.y - textHeight - 2 * u;
+  const float left = origin.x + labelWidth + 8 * u, right = origin.x + width - 8 * u;
+  // The legend: each series' entry (its colour's dash and its label) after the title or the
+  // entry before it if it fits before the frame's right edge, else on a new line.
+  std::vector<ImVec2> legendAt;
+  float legendX = left + ImGui::CalcTextSize(options.title.c_str()).x + 16 * u;
+  int legendLines = 1;
+  for (const PlotSeries& s : series) {
+    const float entry = 18 * u + ImGui::CalcTextSize(s.label.c_str()).x;
+    if (legendX + entry > right && legendX > left) {
+      ++legendLines;
+      legendX = left;
+    }
+    legendAt.emplace_back(legendX, origin.y + static_cast<float>(legendLines - 1) * textHeight);
+    legendX += entry + 16 * u;
+  }
+  const float header = static_cast<float>(legendLines) * textHeight;
+  const ImVec2 size(width, baseHeight + header - textHeight);
+  ImGui::Dummy(size);
+  const float top = origin.y + header + 4 * u, bottom = origin.y + size.y - textHeight - 2 * u;
   const ImU32 frame = ImGui::GetColorU32(ImGuiCol_Border);
   const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
   const ImU32 dim = ImGui::GetColorU32(ImGuiCol_TextDisabled);
@@ -122,8 +139,8 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
 
   // Each series as polylines broken at unusable values, at most two points per pixel
   // column (the first and the last value landing in it) so long runs stay cheap.
-  float legendX = left + ImGui::CalcTextSize(options.title.c_str()).x + 16 * u;
-  for (const PlotSeries& s : series) {
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const PlotSeries& s = series[k];
     const ImU32 color = ImGui::GetColorU32(s.color);
     std::vector<ImVec2> points;
     const auto flush = [&] {
@@ -148,10 +165,10 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
       }
     }
     flush();
-    draw->AddLine(ImVec2(legendX, origin.y + textHeight / 2),
-                  ImVec2(legendX + 14 * u, origin.y + textHeight / 2), color, 3.0f * u);
-    draw->AddText(ImVec2(legendX + 18 * u, origin.y), text, s.label.c_str());
-    legendX += ImGui::CalcTextSize(s.label.c_str()).x + 34 * u;
+    const ImVec2 at = legendAt[k];
+    draw->AddLine(ImVec2(at.x, at.y + textHeight / 2), ImVec2(at.x + 14 * u, at.y + textHeight / 2),
+                  color, 3.0f * u);
+    draw->AddText(ImVec2(at.x + 18 * u, at.y), text, s.label.c_str());
   }
   if (options.cursorX) {
     const float cx = px(std::clamp(*options.cursorX, x0, x1));

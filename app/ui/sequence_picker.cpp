@@ -23,9 +23,9 @@ void sequencePicker(EulerSequence& seq, double& first, double& third, Widgets& w
     ImGui::EndCombo();
   }
   for (const bool intrinsic : {true, false}) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(intrinsic ? "intrinsic" : "extrinsic", seq.intrinsic == intrinsic) &&
-        seq.intrinsic != intrinsic) {
+    const char* kind = intrinsic ? "intrinsic" : "extrinsic";
+    sameLineIfFits(radioButtonWidth(kind));
+    if (ImGui::RadioButton(kind, seq.intrinsic == intrinsic) && seq.intrinsic != intrinsic) {
       switchKind(seq, first, third);
       widgets.changed = true;
     }

@@ -56,7 +56,20 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
     if (end == std::string_view::npos) end = text.size();
     std::string line;
     for (std::size_t at = start; at < end;) {
-      const std::size_t space = std::min(text.find(' ', at), end);
+      // A word runs to a space, unless what the space parts is an "=" and its sides, an
+      // opening bracket and what it opens, or a number and its unit.
+      const auto spaceAfter = [&](std::size_t from) { return std::min(text.find(' ', from), end); };
+      std::size_t space = spaceAfter(at);
+      std::string_view piece = text.substr(at, space - at);
+      while (space < end) {
+        const std::size_t next = spaceAfter(space + 1);
+        const std::string_view following = text.substr(space + 1, next - space - 1);
+        const bool glued =
+            piece == "=" || piece.back() == '(' || following == "=" || following.rfind("°", 0) == 0;
+        if (!glued) break;
+        piece = following;
+        space = next;
+      }
       const std::string_view word = text.substr(at, space - at);
       const std::string candidate =
           line.empty() ? std::string(word) : line + " " + std::string(word);
@@ -74,18 +87,18 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
   return lines;
 }
 
-void wrapped(const ImVec4& color, const char* format, ...) {
-  char text[1024];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
-  va_end(args);
-  Transcript::append(text);
-  // At the panel's visible edge: wider rows scroll sideways, prose should not.
+namespace {
+
+// The panel's visible right edge, in the window's coordinates (as GetCursorPosX): less the
+// padding and a vertical scrollbar's width, so rows fit whether or not one shows.
+float visibleRight() {
   const ImGuiStyle& style = ImGui::GetStyle();
-  const float visible =
-      ImGui::GetScrollX() + ImGui::GetWindowWidth() - style.WindowPadding.x - style.ScrollbarSize;
-  const float width = std::max(visible - ImGui::GetCursorPosX(), 10.0f * uiUnit());
+  return ImGui::GetScrollX() + ImGui::GetWindowWidth() - style.WindowPadding.x -
+         style.ScrollbarSize;
+}
+
+void wrappedText(const ImVec4& color, const char* text) {
+  const float width = std::max(roomLeft(), 10.0f * uiUnit());
   const auto measure = [](std::string_view s) {
     return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x;
   };
@@ -93,6 +106,81 @@ void wrapped(const ImVec4& color, const char* format, ...) {
   for (const std::string& line : wrapLines(text, width, measure))
     ImGui::TextUnformatted(line.c_str());
   ImGui::PopStyleColor();
+}
+
+}  // namespace
+
+float roomLeft() { return visibleRight() - ImGui::GetCursorPosX(); }
+
+bool collapsingHeader(const char* title, bool* open, ImGuiTreeNodeFlags flags) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // The arrow and the padding before the text, and the close button's room if it has one.
+  const float inset = ImGui::GetFontSize() + 2 * style.FramePadding.x +
+                      (open ? ImGui::GetFontSize() + style.FramePadding.x : 0.0f);
+  const auto measure = [](std::string_view s) {
+    return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x;
+  };
+  std::string label;
+  for (const std::string& line : wrapLines(title, roomLeft() - inset, measure)) {
+    label += (label.empty() ? "" : "\n") + line;
+  }
+  label += std::string("###") + title;
+  return open ? ImGui::CollapsingHeader(label.c_str(), open, flags)
+              : ImGui::CollapsingHeader(label.c_str(), flags);
+}
+
+float sliderWidth(const char* label, float preferred) {
+  const float labelWidth = ImGui::CalcTextSize(label, nullptr, true).x;
+  const float room =
+      roomLeft() - (labelWidth > 0 ? ImGui::GetStyle().ItemInnerSpacing.x : 0.0f) - labelWidth;
+  return std::max(std::min(preferred, room), 80 * uiUnit());
+}
+
+float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+float radioButtonWidth(const char* label) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  return ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
+         ImGui::CalcTextSize(label, nullptr, true).x;
+}
+
+void sameLineIfFits(float width) {
+  const float lastRight = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+  if (lastRight + ImGui::GetStyle().ItemSpacing.x + width <= visibleRight()) ImGui::SameLine();
+}
+
+void terms(const std::vector<Term>& row) {
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (i > 0) sameLineIfFits(ImGui::CalcTextSize(row[i].text.c_str()).x);
+    wrappedText(row[i].color, row[i].text.c_str());
+  }
+}
+
+namespace {
+
+void wrappedFormat(const ImVec4& color, const char* format, va_list args) {
+  char text[1024];
+  std::vsnprintf(text, sizeof text, format, args);
+  Transcript::append(text);
+  wrappedText(color, text);
+}
+
+}  // namespace
+
+void wrapped(const ImVec4& color, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  wrappedFormat(color, format, args);
+  va_end(args);
+}
+
+void wrapped(const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  wrappedFormat(ImGui::GetStyleColorVec4(ImGuiCol_Text), format, args);
+  va_end(args);
 }
 
 void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
@@ -141,7 +229,9 @@ void textWithBars(const std::string& text) {
   }
 }
 
-void hiddenUntilRevealed(const char* what) { ImGui::TextDisabled("%s: reveal to see", what); }
+void hiddenUntilRevealed(const char* what) {
+  wrapped(ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), "%s: reveal to see", what);
+}
 
 ImVec4 mix(const ImVec4& a, const ImVec4& b, float t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z), 1.0f};
@@ -173,7 +263,7 @@ void Widgets::angle(const char* label, const char* name, double& value, double m
 
 void Widgets::number(const char* label, const char* name, double& value, double min, double max,
                      const char* format, int flags) {
-  const float width = 220 * uiUnit();
+  const float width = sliderWidth(label, 220 * uiUnit());
   ImGui::SetNextItemWidth(width);
   const double before = value;
   if (ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &min, &max, format, flags)) {
@@ -189,7 +279,7 @@ void Widgets::number(const char* label, const char* name, double& value, double 
 
 void Widgets::triple(const char* label, const char* name, double* values, double min, double max,
                      const char* format, int flags) {
-  const float width = 220 * uiUnit();
+  const float width = sliderWidth(label, 220 * uiUnit());
   ImGui::SetNextItemWidth(width);
   const std::array<double, 3> before = {values[0], values[1], values[2]};
   if (ImGui::SliderScalarN(label, ImGuiDataType_Double, values, 3, &min, &max, format, flags)) {
@@ -215,7 +305,7 @@ void Widgets::choices(const char* what, double& value,
                       const std::vector<std::pair<std::string, double>>& named) {
   ImGui::Text("%s:", what);
   for (const auto& [label, v] : named) {
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth(label.c_str()));
     if (ImGui::Button(label.c_str())) {
       value = v;
       changed = true;

@@ -42,10 +42,36 @@ void lamp(const char* name, bool lit, const ImVec4& color);
 // printf-style text in `color`, wrapped at the panel's width between words only, so a
 // number is never split ("0." / "000").
 void wrapped(const ImVec4& color, const char* format, ...) IM_FMTARGS(2);
+// The same in the theme's text colour.
+void wrapped(const char* format, ...) IM_FMTARGS(1);
 // `text` broken into lines no wider than `width` as `measure` gives widths: at spaces and
-// newlines only; a word wider than `width` keeps a line of its own.
+// newlines only, and never beside an "=" or before a unit that starts with "°" (so
+// "α = 35.0 °/s" stays whole); a word wider than `width` keeps a line of its own.
 std::vector<std::string> wrapLines(std::string_view text, float width,
                                    const std::function<float(std::string_view)>& measure);
+
+// The width a row has from the cursor to the panel's visible edge (wider rows would scroll
+// the panel sideways).
+float roomLeft();
+// Puts the next piece of a row, `width` wide, beside the last item if it fits before the
+// panel's edge, else on the next line: rows of coloured terms or buttons wrap between pieces.
+void sameLineIfFits(float width);
+// ImGui's CollapsingHeader with `title` broken over lines that fit the panel (a taller
+// header), its open state kept by the title whatever the lines: a long title is not cut.
+bool collapsingHeader(const char* title, bool* open = nullptr, ImGuiTreeNodeFlags flags = 0);
+// A slider's width beside its `label`: `preferred`, or less so that both fit the panel (but
+// not under 80 units).
+float sliderWidth(const char* label, float preferred);
+// The widths of a button and a radio button with `label`, as ImGui lays them out.
+float buttonWidth(const char* label);
+float radioButtonWidth(const char* label);
+// A row of terms, each in its colour, wrapped between terms (and within a term at spaces,
+// as wrapped() does, when one alone is wider than the panel).
+struct Term {
+  std::string text;
+  ImVec4 color;
+};
+void terms(const std::vector<Term>& row);
 
 // While one is alive, wrapped() also appends each paragraph it draws here, one a line:
 // what tests read of the lessons' text, as the panel shows it.

@@ -87,6 +87,7 @@ class LessonSteps : public test::BareImGui {
   std::string shown() {
     const std::unique_ptr<LabView> view = labs.of(s.lab).view(s);
     ImGui::NewFrame();
+    ImGui::SetNextWindowSize(ImVec2(900, 2000));  // no row wraps: each logged whole
     ImGui::Begin("readout");
     ImGui::LogToClipboard();
     view->drawReadout({});

@@ -13,6 +13,9 @@ gimbal_gtest(labs_render_test gl SOURCES labs_render_test.cpp
 target_compile_definitions(labs_render_test PRIVATE
   OTHER_LANGUAGES_LESSONS="${PROJECT_SOURCE_DIR}/tests/labs/lessons/other-languages.toml")
 
+# Every preset and lesson step at the classrooms' sizes and font scales: no row cut.
+gimbal_gtest(layout_test gl SOURCES layout_test.cpp LIBS gimbal_frame gimbal_render gimbal_labs)
+
 # Not a test: costs of a 1280×720 frame and of PNG encoding, run by hand.
 if(GIMBAL_BENCHMARKS)
   add_executable(render_bench render_bench.cpp)

@@ -101,13 +101,22 @@ TEST(WrapLines, BreaksOnlyBetweenWordsSoNumbersStayWhole) {
     std::string joined;
     for (const std::string& line : lines) {
       joined += (joined.empty() ? "" : " ") + line;
-      // A line is wider only when it is a single word.
+      // A line is wider only when it is a single word, or an "=" with its sides.
       if (measure(line) > width) {
-        EXPECT_EQ(line.find(' '), std::string::npos) << line;
+        std::string unglued = line;
+        for (std::size_t at; (at = unglued.find(" = ")) != std::string::npos;)
+          unglued.replace(at, 3, "=");
+        EXPECT_EQ(unglued.find(' '), std::string::npos) << line;
       }
       EXPECT_NE(line.back(), '.') << width;  // never "0." / "000"
+      EXPECT_NE(line.back(), '=') << width;  // never "σ2 =" / "0.000175"
+      EXPECT_NE(line.front(), '=') << width;
     }
     EXPECT_EQ(joined, text) << width;
+  }
+  // A number keeps its unit: "13.8 °/s" is not broken after 13.8.
+  for (const std::string& line : ui::wrapLines("rate 13.8 °/s now", 9.0f, measure)) {
+    EXPECT_NE(line.rfind("°", 0), 0u) << line;
   }
   EXPECT_EQ(ui::wrapLines("one\ntwo", 100.0f, measure), (std::vector<std::string>{"one", "two"}));
 }

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cctype>
 #include <string>
 
@@ -51,7 +52,8 @@ inline bool showsANonFiniteNumber(std::string text) {
   return false;
 }
 
-// The sidebar's text as ImGui logs it, on the second frame (the first only measures).
+// The sidebar's text as ImGui logs it, on the second frame (the first only measures), with
+// the rows the sidebar wraps joined again (a space for each break).
 inline std::string panelText(const AppState& s, const labs::LabView& view) {
   std::string text;
   for (int frame = 0; frame < 2; ++frame) {
@@ -64,6 +66,7 @@ inline std::string panelText(const AppState& s, const labs::LabView& view) {
     }
     ImGui::Render();
   }
+  std::replace(text.begin(), text.end(), '\n', ' ');
   return text;
 }
 

@@ -21,14 +21,14 @@ const ImVec4 kViolet{0.80f, 0.60f, 1.00f, 1.0f};  // the turn still to go, as th
 const ImVec2 kPlotSize{0, 84};
 
 void vectorText(const char* name, const Eigen::Vector3d& v, const char* unit = "") {
-  ImGui::Text("%s = (% .4f, % .4f, % .4f)%s", name, printable(v[0]), printable(v[1]),
-              printable(v[2]), unit);
+  wrapped("%s = (% .4f, % .4f, % .4f)%s", name, printable(v[0]), printable(v[1]), printable(v[2]),
+          unit);
 }
 
 void quaternionText(const char* name, const EulerParams& q) {
   const Eigen::Vector4d e = q.toVector();
-  ImGui::Text("%s = (% .4f, % .4f, % .4f, % .4f)", name, printable(e[0]), printable(e[1]),
-              printable(e[2]), printable(e[3]));
+  wrapped("%s = (% .4f, % .4f, % .4f, % .4f)", name, printable(e[0]), printable(e[1]),
+          printable(e[2]), printable(e[3]));
 }
 
 PlotOptions plotOptions(const char* title, const ControlModel& m) {
@@ -102,7 +102,7 @@ void axisSliders(const char* label, const char* name, Eigen::Vector3d& axis, Wid
 // conclusion (docs/math.md §5, stability).
 void lyapunovDerivation(const ControlModel& m) {
   ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-  if (!ImGui::CollapsingHeader("why V falls: dV/dt term by term")) return;
+  if (!ui::collapsingHeader("why V falls: dV/dt term by term")) return;
   const ControlRun& run = *m.run;
   const AttitudeState& state = m.now().state;
   const LyapunovTerms t = lyapunovTerms(bodyOf(m.state), run.controller, state);
@@ -129,41 +129,42 @@ void lyapunovDerivation(const ControlModel& m) {
 void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
   const ControlRun& run = *m.run;
   const SimulationSample& now = m.now();
-  ImGui::Text("t = %.2f s   %s", now.t, lawFormula(run.law));
+  wrapped("t = %.2f s   %s", now.t, lawFormula(run.law));
   quaternionText("q  ", now.state.q);
   quaternionText("q_e", now.qe);
   vectorText("ω", now.state.omega, " rad/s");
   vectorText("u", now.torque);
   const std::size_t i = m.index;
   // Three significant digits: V and dV/dt span decades within a run.
-  ImGui::Text("V = %.3g = ½ωᵀIω %.3g + %.3g", now.V, run.kinetic[i], run.potential[i]);
+  wrapped("V = %.3g = ½ωᵀIω %.3g + %.3g", now.V, run.kinetic[i], run.potential[i]);
   // + 0.0: at rest −ωᵀK_dω is −0, printed as 0.
-  ImGui::Text("dV/dt = −ωᵀK_dω = %.3g   (ΔV/Δt %.3g)", now.Vdot + 0.0, run.VdotDifference[i]);
-  ImGui::TextColored(kDim, "ΔV/Δt and −ωᵀK_dω differ by %.1e at most", run.largestVdotGap);
+  wrapped("dV/dt = −ωᵀK_dω = %.3g   (ΔV/Δt %.3g)", now.Vdot + 0.0, run.VdotDifference[i]);
+  wrapped(kDim, "ΔV/Δt and −ωᵀK_dω differ by %.1e at most", run.largestVdotGap);
   lyapunovDerivation(m);
   if (hidden & kWholeTurn) {
     // Which way round is the question: the angle still to go answers it.
-    ImGui::Text("turned %.1f°", run.turnedDeg[i]);
+    wrapped("turned %.1f°", run.turnedDeg[i]);
   } else {
-    ImGui::Text("turned %.1f°, still to go ", run.turnedDeg[i]);
-    ImGui::SameLine(0, 0);
-    ImGui::TextColored(kViolet, "%.1f°", run.toGoDeg[i]);
+    char turned[48], toGo[24];
+    std::snprintf(turned, sizeof turned, "turned %.1f°, still to go", run.turnedDeg[i]);
+    std::snprintf(toGo, sizeof toGo, "%.1f°", run.toGoDeg[i]);
+    ui::terms({{turned, ImGui::GetStyleColorVec4(ImGuiCol_Text)}, {toGo, kViolet}});
   }
   if (hidden & kWholeTurn) {
     hiddenUntilRevealed("how far the run turns by its end");
   } else {
-    ImGui::Text("turned by the end of the run: %.1f°", run.turnedDeg.back());
+    wrapped("turned by the end of the run: %.1f°", run.turnedDeg.back());
   }
   if (m.other && !(hidden & kWholeTurn)) {
     ImGui::SameLine();
-    ImGui::TextColored(kOrange, "%s: %.1f°", lawName(m.other->law), m.other->turnedDeg.back());
+    wrapped(kOrange, "%s: %.1f°", lawName(m.other->law), m.other->turnedDeg.back());
   }
   ImGui::Separator();
   drawPlots(m, hidden);
 }
 
 void drawControls(ControlState& s, Widgets& widgets) {
-  ImGui::Text("law");
+  wrapped("law");
   for (ControlLaw law : {ControlLaw::Plain, ControlLaw::SignEta}) {
     ImGui::SameLine();
     if (ImGui::RadioButton(law == ControlLaw::Plain ? "plain" : "sign(η_e)", s.law == law) &&
@@ -172,7 +173,7 @@ void drawControls(ControlState& s, Widgets& widgets) {
       widgets.changed = true;
     }
   }
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::radioButtonWidth("compare"));
   widgets.checkbox("compare", s.compare);
   widgets.triple("I1 I2 I3", "inertia", s.inertia.data(), kMinInertia, kMaxInertia, "%.2f");
   const int logarithmic = ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic;
@@ -201,7 +202,7 @@ void drawControls(ControlState& s, Widgets& widgets) {
                  "%.0f s");
   s.time = std::min(s.time, s.duration);
   widgets.number("t", "time", s.time, 0.0, s.duration, "%.2f s");
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::buttonWidth("t = 0"));
   if (ImGui::Button("t = 0")) {
     s.time = 0.0;
     widgets.changed = true;

@@ -21,31 +21,31 @@ constexpr int kPanelDecimals = 4;
 // reason it cannot write the rotation.
 void toolEntry(const ToolExpression& t) {
   ImGui::PushID(t.tool.c_str());
-  ImGui::TextColored(kDim, "%s", t.tool.c_str());
+  wrapped(kDim, "%s", t.tool.c_str());
   if (t.expressible()) {
-    ImGui::SameLine();
+    ui::sameLineIfFits(ImGui::CalcTextSize("copy").x + 2 * ImGui::GetStyle().FramePadding.x);
     if (ImGui::SmallButton("copy")) ImGui::SetClipboardText(t.code.c_str());
     // wrapped(): at the panel's visible edge (a wide quaternion row scrolls the section
     // sideways) and never inside a number.
     wrapped(ImGui::GetStyleColorVec4(ImGuiCol_Text), "%s", t.code.c_str());
   } else {
     ImGui::SameLine();
-    ImGui::TextColored(kDim, "(cannot)");
+    wrapped(kDim, "(cannot)");
   }
   wrapped(kDim, "%s", t.note.c_str());
   ImGui::PopID();
 }
 
 void quaternionRow(const char* label, const Eigen::Vector4d& v) {
-  ImGui::Text("%-24s (% .4f, % .4f, % .4f, % .4f)", label, printable(v[0]), printable(v[1]),
-              printable(v[2]), printable(v[3]));
+  wrapped("%-24s (% .4f, % .4f, % .4f, % .4f)", label, printable(v[0]), printable(v[1]),
+          printable(v[2]), printable(v[3]));
 }
 
 }  // namespace
 
 void drawConventions(const GimbalModel& model) {
-  if (!ImGui::CollapsingHeader("in other tools: scipy, Eigen, MATLAB, three.js, ...")) return;
-  if (model.passive) ImGui::TextColored(kDim, "(of the active R: every tool here takes R, not C)");
+  if (!ui::collapsingHeader("in other tools: scipy, Eigen, MATLAB, three.js, ...")) return;
+  if (model.passive) wrapped(kDim, "(of the active R: every tool here takes R, not C)");
   ImGui::PushID("conventions");
   for (const ToolExpression& t :
        eulerEquivalents(model.sequence, model.angles, model.R, kPanelDecimals)) {

@@ -26,7 +26,7 @@ using namespace gimbal::ui;
 bool pairSlider(const char* label, GimbalState& s, double& last, double gammaSign) {
   double value = last;
   const double min = -90.0, max = 90.0;
-  ImGui::SetNextItemWidth(260 * uiUnit());
+  ImGui::SetNextItemWidth(ui::sliderWidth(label, 260 * uiUnit()));
   if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &min, &max, "%+.1f°")) {
     return false;
   }

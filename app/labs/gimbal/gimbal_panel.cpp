@@ -23,30 +23,30 @@ const ImVec4 kPlainText{1.0f, 1.0f, 1.0f, 1.0f};
 // ranges; at lock there is a whole family instead.
 void secondSolution(const GimbalModel& model) {
   if (!model.solution.second) {
-    ImGui::TextColored(kDim, "second solution: none at lock, a whole family instead");
+    wrapped(kDim, "second solution: none at lock, a whole family instead");
     return;
   }
   const Eigen::Vector3d s = rad2deg(1.0) * *model.solution.second;
-  ImGui::TextColored(kDim, "second solution: α = %.1f°   β = %.*f°   γ = %.1f°", printable(s[0], 1),
-                     scene::middleDecimals(model), s[1], printable(s[2], 1));
+  wrapped(kDim, "second solution: α = %.1f°   β = %.*f°   γ = %.1f°", printable(s[0], 1),
+          scene::middleDecimals(model), s[1], printable(s[2], 1));
 }
 
 void quaternionText(const char* label, const EulerParams& q) {
   const Eigen::Vector4d v = q.toVector();
-  ImGui::Text("%s = (% .4f, % .4f, % .4f, % .4f)", label, printable(v[0]), printable(v[1]),
-              printable(v[2]), printable(v[3]));
+  wrapped("%s = (% .4f, % .4f, % .4f, % .4f)", label, printable(v[0]), printable(v[1]),
+          printable(v[2]), printable(v[3]));
 }
 
 // q as the Hamilton product of the elemental turns (docs/math.md §3, composition), equal
 // to the ε the robust extraction reads off R; for Z-X-Z also the notes' closed form.
 void composition(const GimbalModel& model) {
-  if (!ImGui::CollapsingHeader("composition: q as a product of turns")) return;
+  if (!ui::collapsingHeader("composition: q as a product of turns")) return;
   std::string product = "q =";
   for (std::size_t i = 0; i < 3; ++i) {
     product += std::string(i ? " ⊗ " : " ") + "q" + kAxisNames[model.nested.axes[i]] + "(" +
                kAngleNames[model.writtenIndex[i]] + ")";
   }
-  ImGui::Text("%s", product.c_str());
+  wrapped("%s", product.c_str());
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string label = std::string("q") + kAxisNames[model.nested.axes[i]] + "(" +
                               scene::degreesText(model.nestedAngles[static_cast<int>(i)]) + ")";
@@ -57,7 +57,7 @@ void composition(const GimbalModel& model) {
     quaternionText("closed form (Z-X-Z)",
                    fromZXZ(model.angles[0], model.angles[1], model.angles[2]).canonical());
   }
-  if (model.passive) ImGui::TextColored(kDim, "(that is ε of R; C = Rᵀ has its conjugate)");
+  if (model.passive) wrapped(kDim, "(that is ε of R; C = Rᵀ has its conjugate)");
 }
 
 // The factors of the turns made so far, in the order they multiply (the later turn on the
@@ -85,25 +85,25 @@ void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hid
   const int whole = static_cast<int>(std::floor(made));
   const int count = std::min(3, static_cast<int>(std::ceil(made)));  // factors with an angle
   if (made == whole) {
-    ImGui::TextColored(kQuestion, "turn by turn: %d of 3 turns made (T: one more)", whole);
+    wrapped(kQuestion, "turn by turn: %d of 3 turns made (T: one more)", whole);
   } else {
-    ImGui::TextColored(kQuestion, "turn by turn: %d of 3 made, turn %d at %.0f %%", whole,
-                       whole + 1, 100.0 * (made - whole));
+    wrapped(kQuestion, "turn by turn: %d of 3 made, turn %d at %.0f %%", whole, whole + 1,
+            100.0 * (made - whole));
   }
   // The turns made as a sequence of their own: the later angles zero, the current one the
   // fraction through, so its products after `count` turns are the partial ones.
   const Eigen::Vector3d turned = anglesAfterTurns(model.angles, made);
   const SequenceTurns partial = SequenceTurns::of(model.sequence, turned);
   if (count == 0) {
-    ImGui::Text("no turn made: R = 1, q = (0, 0, 0, 1)");
+    wrapped("no turn made: R = 1, q = (0, 0, 0, 1)");
   } else {
-    ImGui::Text("R = %s = %s", factorsText(partial, count, "R", "·").c_str(),
-                factorsText(partial, count, "R", "·", &turned).c_str());
+    wrapped("R = %s = %s", factorsText(partial, count, "R", "·").c_str(),
+            factorsText(partial, count, "R", "·", &turned).c_str());
   }
   numberTable("partial R", partial.after[static_cast<std::size_t>(count)], 4);
   const EulerParams& q = partial.productAfter[static_cast<std::size_t>(count)];
   if (count > 0) {
-    ImGui::Text("q = %s", factorsText(partial, count, "q", " ⊗ ").c_str());
+    wrapped("q = %s", factorsText(partial, count, "q", " ⊗ ").c_str());
     quaternionText("  ", q);
   }
   if (count >= 2) {
@@ -118,10 +118,10 @@ void turnByTurn(const GimbalState& state, const GimbalModel& model, Readouts hid
     const std::string f = "q" + std::to_string(last + 1);
     const std::string a = intrinsic ? p : f, b = intrinsic ? f : p;
     ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-    if (ImGui::CollapsingHeader("the last product as the notes' matrices")) {
-      ImGui::TextColored(kDim, "%s: the turns before, %s: turn %d", p.c_str(), f.c_str(), count);
+    if (ui::collapsingHeader("the last product as the notes' matrices")) {
+      wrapped(kDim, "%s: the turns before, %s: turn %d", p.c_str(), f.c_str(), count);
       textWithBars(a + " ⊗ " + b + " = Q(" + b + ")·" + a + " = Q̄(" + a + ")·" + b);
-      ImGui::Text("Q(%s) =", b.c_str());
+      wrapped("Q(%s) =", b.c_str());
       numberTable("Q", compositionQ(right), 3);
       textWithBars("Q̄(" + a + ") =");
       numberTable("Qbar", compositionQbar(left), 3);
@@ -146,12 +146,11 @@ void eulerTheorem(const GimbalModel& model) {
   const EulerParams::AxisAngle aa = model.product.toAxisAngle();
   const Eigen::Vector3d& a = aa.axis;
   const Eigen::Vector3d Ra = model.R * a;
-  ImGui::Text("Euler's theorem: R is one turn of φ = %.1f° about a", rad2deg(aa.angle));
-  ImGui::Text("a   = (% .4f, % .4f, % .4f)", printable(a[0]), printable(a[1]), printable(a[2]));
-  ImGui::Text("R·a = (% .4f, % .4f, % .4f) = a", printable(Ra[0]), printable(Ra[1]),
-              printable(Ra[2]));
-  ImGui::Text("trace R = %.4f = 1 + 2 cos φ = %.4f", printable(model.R.trace()),
-              printable(1.0 + 2.0 * std::cos(aa.angle)));
+  wrapped("Euler's theorem: R is one turn of φ = %.1f° about a", rad2deg(aa.angle));
+  wrapped("a   = (% .4f, % .4f, % .4f)", printable(a[0]), printable(a[1]), printable(a[2]));
+  wrapped("R·a = (% .4f, % .4f, % .4f) = a", printable(Ra[0]), printable(Ra[1]), printable(Ra[2]));
+  wrapped("trace R = %.4f = 1 + 2 cos φ = %.4f", printable(model.R.trace()),
+          printable(1.0 + 2.0 * std::cos(aa.angle)));
   ImGui::Separator();
 }
 
@@ -166,12 +165,12 @@ void activeAndPassive(const GimbalModel& model) {
   const Eigen::Vector3d& e = ex.params.eps;
   const double eta = ex.params.eta;
   ImGui::BeginGroup();
-  ImGui::Text("active R");
+  wrapped("active R");
   numberTable("R beside C", R, 3);
   ImGui::EndGroup();
-  ImGui::SameLine();
+  ui::sameLineIfFits(ImGui::GetItemRectSize().x);  // C's group is as wide as R's
   ImGui::BeginGroup();
-  ImGui::Text("passive C = Rᵀ");
+  wrapped("passive C = Rᵀ");
   numberTable("C beside R", C, 3);
   ImGui::EndGroup();
   wrapped(kDim,
@@ -206,8 +205,8 @@ void apolloLamps(const GimbalModel& model) {
   const bool proper = model.sequence.isProperEuler();
   const auto show = [](bool lit, const ImVec4& color, const char* name, const char* caption) {
     ui::lamp(name, lit, color);
-    ImGui::SameLine();
-    ImGui::TextColored(kDim, "%s", caption);
+    ui::sameLineIfFits(ImGui::CalcTextSize(caption).x);
+    wrapped(kDim, "%s", caption);
   };
   show(lamp != ApolloLamp::Dark, kWarn, "GIMBAL LOCK",
        proper ? "within 20° of 0°/180°" : "past 70°, 20° from lock");
@@ -225,33 +224,32 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
   if (state.turns < kAllTurns) turnByTurn(state, model, hidden);
   if (state.eulerAxis && state.turns >= kAllTurns) eulerTheorem(model);
   const EulerSequence& seq = model.sequence;
-  ImGui::Text("sequence %s, %s", seq.name().c_str(),
-              seq.intrinsic ? "intrinsic (moving axes)" : "extrinsic (fixed axes)");
+  wrapped("sequence %s, %s", seq.name().c_str(),
+          seq.intrinsic ? "intrinsic (moving axes)" : "extrinsic (fixed axes)");
   // Near lock β gets the digits that keep it from reading as the lock itself.
   const double distance = model.lockDistanceDeg;
   const int betaDigits = scene::middleDecimals(model);
-  ImGui::Text("α = %.1f°   β = %.*f°   γ = %.1f°", state.alphaDeg, betaDigits, state.betaDeg,
-              state.gammaDeg);
+  wrapped("α = %.1f°   β = %.*f°   γ = %.1f°", state.alphaDeg, betaDigits, state.betaDeg,
+          state.gammaDeg);
   secondSolution(model);
   ImGui::Separator();
 
   const bool locked = model.locked();
   const bool legend = locked && !(hidden & kLockLegend);
-  ImGui::Text("%s", model.passive ? "passive C = Rᵀ   (v_body = C v_world)"
-                                  : "active R   (v_world = R v_body)");
+  wrapped("%s", model.passive ? "passive C = Rᵀ   (v_body = C v_world)"
+                              : "active R   (v_world = R v_body)");
   // At lock, the singular form: the entries fixed by the lock (magenta) and those that
   // carry only the determined combination (cyan).
   numberTable("matrix", model.shown, 4, [&](Eigen::Index r, Eigen::Index c) {
     return !legend ? ImVec4(1, 1, 1, 1) : model.fixedByLock(r, c) ? kPinned : kCarrier;
   });
   if (legend) {
-    ImGui::TextColored(kPinned, "magenta: fixed by the lock");
+    wrapped(kPinned, "magenta: fixed by the lock");
     // Which combination the cyan entries carry is what "what is determined" asks.
     if (hidden & kDetermined) {
-      ImGui::TextColored(kCarrier, "cyan: depend on one combination of α and γ");
+      wrapped(kCarrier, "cyan: depend on one combination of α and γ");
     } else {
-      ImGui::TextColored(kCarrier, "cyan: depend on %s only",
-                         combinationSymbol(model.solution.combination));
+      wrapped(kCarrier, "cyan: depend on %s only", combinationSymbol(model.solution.combination));
     }
   } else if (locked) {
     hiddenUntilRevealed("which entries the lock fixes");
@@ -264,42 +262,42 @@ void drawReadout(const GimbalState& state, const GimbalModel& model, const Panel
   } else {
     const RobustExtraction& robust = model.extraction;
     const Eigen::Vector4d eps = robust.params.toVector();
-    ImGui::Text("ε1 = % .4f   ε2 = % .4f", printable(eps[0]), printable(eps[1]));
-    ImGui::Text("ε3 = % .4f   ε4 = % .4f", printable(eps[2]), printable(eps[3]));
+    wrapped("ε1 = % .4f   ε2 = % .4f", printable(eps[0]), printable(eps[1]));
+    wrapped("ε3 = % .4f   ε4 = % .4f", printable(eps[2]), printable(eps[3]));
     const int branch = static_cast<int>(robust.branch);
-    ImGui::Text("robust extraction: largest 4εi² is 4ε%d² = %.3f", branch + 1,
-                robust.candidates[branch]);
-    ImGui::TextColored(kDim, "candidates 4εi²: %.3f  %.3f  %.3f  %.3f",
-                       printable(robust.candidates[0], 3), printable(robust.candidates[1], 3),
-                       printable(robust.candidates[2], 3), printable(robust.candidates[3], 3));
+    wrapped("robust extraction: largest 4εi² is 4ε%d² = %.3f", branch + 1,
+            robust.candidates[branch]);
+    wrapped(kDim, "candidates 4εi²: %.3f  %.3f  %.3f  %.3f", printable(robust.candidates[0], 3),
+            printable(robust.candidates[1], 3), printable(robust.candidates[2], 3),
+            printable(robust.candidates[3], 3));
     composition(model);
   }
   ImGui::Separator();
 
-  ImGui::Text("det[a1 a2 a3] = % .4f", printable(model.axes.det));
+  wrapped("det[a1 a2 a3] = % .4f", printable(model.axes.det));
   const ApolloLamp lamp = apolloLamp(distance);
   const ImVec4 distanceColor = lamp == ApolloLamp::Dark         ? kGood
                                : lamp == ApolloLamp::GimbalLock ? kWarn
                                                                 : kBad;
-  ImGui::TextColored(distanceColor, "distance to lock: %.*f°", betaDigits, locked ? 0.0 : distance);
+  wrapped(distanceColor, "distance to lock: %.*f°", betaDigits, locked ? 0.0 : distance);
   if (model.nearLock()) {
     // The Euler rates are the body rates over det[a1 a2 a3] = ±cos β (±sin β, proper).
     const double factor = 1.0 / std::abs(model.axes.det);
     bigText(style, kWarn, "NEAR LOCK");
-    ImGui::TextColored(kWarn, "1/%s β = %.0f: the Euler rates are ×%.0f here",
-                       seq.isProperEuler() ? "sin" : "cos", factor, factor);
+    wrapped(kWarn, "1/%s β = %.0f: the Euler rates are ×%.0f here",
+            seq.isProperEuler() ? "sin" : "cos", factor, factor);
   }
   if (locked) {
     bigText(style, kPinned, "GIMBAL LOCK");
     if (hidden & kDetermined) {
       hiddenUntilRevealed("what α and γ still determine");
     } else {
-      ImGui::TextColored(kPinned, "only %s is determined = %.1f°",
-                         combinationSymbol(model.solution.combination),
-                         printable(rad2deg(model.solution.combinationValue), 1));
-      ImGui::TextColored(kDim, "one member of the family: α = %.1f°, γ = %.1f°",
-                         printable(rad2deg(model.solution.angles[0]), 1),
-                         printable(rad2deg(model.solution.angles[2]), 1));
+      wrapped(kPinned, "only %s is determined = %.1f°",
+              combinationSymbol(model.solution.combination),
+              printable(rad2deg(model.solution.combinationValue), 1));
+      wrapped(kDim, "one member of the family: α = %.1f°, γ = %.1f°",
+              printable(rad2deg(model.solution.angles[0]), 1),
+              printable(rad2deg(model.solution.angles[2]), 1));
     }
   }
   apolloLamps(model);

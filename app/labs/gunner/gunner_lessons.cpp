@@ -43,33 +43,32 @@ bool aimControls(GunnerLab& lab, AppState& state) {
     }
     changed = true;
   }
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::radioButtonWidth("auto-gunner (A)"));
   changed |= ImGui::Checkbox("auto-gunner (A)", &lab.autoGunner);
 
   if (!x.set()) return changed;
   const double required = x.requiredAzimuthRate(x.time());
-  ImGui::Text("t = %.1f s of %.0f s   target: a = %.1f°, e = %.1f°", x.time(),
-              x.settings.crossingSeconds, s.target.azimuthDeg, s.target.elevationDeg);
+  wrapped("t = %.1f s of %.0f s   target: a = %.1f°, e = %.1f°", x.time(),
+          x.settings.crossingSeconds, s.target.azimuthDeg, s.target.elevationDeg);
   if (std::isfinite(required)) {
     const bool over = std::abs(required) > x.settings.ringRateLimitDegPerS;
-    ImGui::TextColored(over ? kFail : ImVec4(1, 1, 1, 1),
-                       "required azimuth rate: %.1f°/s (limit %.0f°/s)", std::abs(required),
-                       x.settings.ringRateLimitDegPerS);
+    wrapped(over ? kFail : ImVec4(1, 1, 1, 1), "required azimuth rate: %.1f°/s (limit %.0f°/s)",
+            std::abs(required), x.settings.ringRateLimitDegPerS);
   } else {
-    ImGui::TextColored(kFail, "required azimuth rate: unbounded (a 180° jump at the zenith)");
+    wrapped(kFail, "required azimuth rate: unbounded (a 180° jump at the zenith)");
   }
-  ImGui::Text("ring rate: %.1f°/s   gun off target by %.1f°", std::abs(x.ringRateDegPerS()),
-              x.errorDeg());
+  wrapped("ring rate: %.1f°/s   gun off target by %.1f°", std::abs(x.ringRateDegPerS()),
+          x.errorDeg());
   if (x.finished()) {
-    ImGui::TextColored(kDim, "the pass is over: T or the button for another");
+    wrapped(kDim, "the pass is over: T or the button for another");
   } else if (x.lost()) {
-    ImGui::TextColored(kFail, "LOST: off by more than %.0f°", x.settings.lostErrorDeg);
+    wrapped(kFail, "LOST: off by more than %.0f°", x.settings.lostErrorDeg);
   } else if (x.errorDeg() <= kOnTargetDeg) {
-    ImGui::TextColored(kAnswer, "on target");
+    wrapped(kAnswer, "on target");
   }
   if (x.everLost()) {
-    ImGui::TextColored(kDim, "lost for %.1f s in total, first at e = %.1f° (t = %.1f s)",
-                       x.lostSeconds(), x.firstLostElevationDeg(), x.firstLostTime());
+    wrapped(kDim, "lost for %.1f s in total, first at e = %.1f° (t = %.1f s)", x.lostSeconds(),
+            x.firstLostElevationDeg(), x.firstLostTime());
   }
   return changed;
 }

@@ -17,11 +17,11 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
   // Near the zenith e gets the digits that keep it from reading as 90°.
   const double fromZenith = 90.0 - std::abs(state.elevationDeg);
   const int eDigits = fromZenith > 0.0 && fromZenith < 1.0 ? decimalsApart(fromZenith, 3) : 1;
-  ImGui::Text("azimuth a = %.1f°    elevation e = %.*f°", state.azimuthDeg, eDigits,
-              state.elevationDeg);
+  wrapped("azimuth a = %.1f°    elevation e = %.*f°", state.azimuthDeg, eDigits,
+          state.elevationDeg);
   const Eigen::Vector3d d = mount.lineOfSight();
-  ImGui::TextColored(kDim, "line of sight d = (%.3f, %.3f, %.3f)", printable(d.x(), 3),
-                     printable(d.y(), 3), printable(d.z(), 3));
+  wrapped(kDim, "line of sight d = (%.3f, %.3f, %.3f)", printable(d.x(), 3), printable(d.y(), 3),
+          printable(d.z(), 3));
   ImGui::Separator();
 
   const int dof = mount.effectiveDof();
@@ -31,7 +31,7 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
   if (hidden & kDofReadout) {
     hiddenUntilRevealed("the effective DOF and the singular values");
   } else {
-    ImGui::Text("Effective DOF");
+    wrapped("Effective DOF");
     ImGui::SameLine();
     const bool nearlyOne = dof == 2 && sigma[1] < kNearlyOneDof;
     bigText(style,
@@ -42,17 +42,17 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
             : dof == 2 ? "2"
                        : "1");
     if (!numbersHidden) {
-      ImGui::Text("singular values of J:  σ1 = %.3f   σ2 = %.*f", sigma[0], cosDecimals(mount),
-                  sigma[1]);
+      wrapped("singular values of J:  σ1 = %.3f   σ2 = %.*f", sigma[0], cosDecimals(mount),
+              sigma[1]);
     }
   }
   const double factor = mount.azimuthRateFactor();
   if (numbersHidden) {
     hiddenUntilRevealed("the ring rate per sideways aim rate");
   } else if (std::isfinite(factor)) {
-    ImGui::Text("ring rate per sideways aim rate: ×%.2f", factor);
+    wrapped("ring rate per sideways aim rate: ×%.2f", factor);
   } else {
-    ImGui::TextColored(kBad, "ring rate per sideways aim rate: unbounded");
+    wrapped(kBad, "ring rate per sideways aim rate: unbounded");
   }
 
   // Targeting ease is σ2 = cos e: green when sideways aim is as easy as up-down, red at
@@ -62,7 +62,7 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
     return;
   }
   const auto ease = static_cast<float>(sigma[1]);
-  ImGui::Text("targeting ease (cos e)");
+  wrapped("targeting ease (cos e)");
   ImGui::PushStyleColor(ImGuiCol_PlotHistogram, mix(kBad, kGood, ease));
   char easeText[16];
   std::snprintf(easeText, sizeof easeText, "%.*f %%",
@@ -70,8 +70,8 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
   ImGui::ProgressBar(ease, ImVec2(360 * uiUnit(), 0), easeText);
   ImGui::PopStyleColor();
   if (dof < 2 && !(hidden & kDofReadout)) {
-    ImGui::TextColored(kBad, "lost: the direction across the azimuth plane;");
-    ImGui::TextColored(kBad, "turning the ring only spins the gun about d");
+    wrapped(kBad, "lost: the direction across the azimuth plane;");
+    wrapped(kBad, "turning the ring only spins the gun about d");
   }
 }
 

@@ -41,7 +41,7 @@ std::vector<PlotSeries> shownSeries(const InterpolateModel& m,
 void pathRow(const InterpolateModel& m, Interpolation method) {
   const PathSeries& p = m.run->path(method);
   const std::optional<double> now = angularSpeed(method, m.run->ends(), m.s);
-  ImGui::TextColored(panelColor(method), "%-6s", methodName(method));
+  wrapped(panelColor(method), "%-6s", methodName(method));
   ImGui::SameLine(90 * uiUnit());
   // Where nlerp is undefined (through the zero quaternion) its numbers are "undef", and the
   // line below the table says why.
@@ -52,22 +52,21 @@ void pathRow(const InterpolateModel& m, Interpolation method) {
     std::snprintf(ratio, sizeof ratio, "%6.3f",
                   p.meanSpeedDeg > 0.0 ? p.maxSpeedDeg / p.meanSpeedDeg : 1.0);
   }
-  ImGui::Text(
-      "%s  %s  %s  %6.1f°", length, speed, ratio,
-      rad2deg(angleBetween(m.at(method), fromEuler(m.run->ends().sequence, m.run->ends().to))));
+  wrapped("%s  %s  %s  %6.1f°", length, speed, ratio,
+          rad2deg(angleBetween(m.at(method), fromEuler(m.run->ends().sequence, m.run->ends().to))));
 }
 
 void shortWayLine(const InterpolateModel& m, Readouts hidden) {
   const InterpolationRun& run = *m.run;
   if (run.quaternions().flipped) {
-    ImGui::TextColored(kGood, "q_A·q_B = %.3f < 0: q_B flipped to −q_B", run.endsDot());
+    wrapped(kGood, "q_A·q_B = %.3f < 0: q_B flipped to −q_B", run.endsDot());
   } else if (run.endsDot() < 0.0 && (hidden & kTurns)) {
-    ImGui::TextColored(kBad, "q_A·q_B = %.3f, not flipped", run.endsDot());
+    wrapped(kBad, "q_A·q_B = %.3f, not flipped", run.endsDot());
   } else if (run.endsDot() < 0.0) {
-    ImGui::TextColored(kBad, "q_A·q_B = %.3f, not flipped: slerp turns %.1f°", run.endsDot(),
-                       rad2deg(run.slerpTurn().angle));
+    wrapped(kBad, "q_A·q_B = %.3f, not flipped: slerp turns %.1f°", run.endsDot(),
+            rad2deg(run.slerpTurn().angle));
   } else {
-    ImGui::TextColored(kDim, "q_A·q_B = %.3f ≥ 0: no flip needed", run.endsDot());
+    wrapped(kDim, "q_A·q_B = %.3f ≥ 0: no flip needed", run.endsDot());
   }
 }
 
@@ -79,23 +78,23 @@ ImVec4 panelColor(Interpolation method) {
 }
 
 void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) {
-  ImGui::Text("t = %.2f s of %.1f s   s = %.3f   %s", m.state.time, m.state.duration, m.s,
-              m.state.sequence.name().c_str());
-  ImGui::Text("A = (%g, %g, %g)°   B = (%g, %g, %g)°", m.state.fromDeg[0], m.state.fromDeg[1],
-              m.state.fromDeg[2], m.state.toDeg[0], m.state.toDeg[1], m.state.toDeg[2]);
+  wrapped("t = %.2f s of %.1f s   s = %.3f   %s", m.state.time, m.state.duration, m.s,
+          m.state.sequence.name().c_str());
+  wrapped("A = (%g, %g, %g)°   B = (%g, %g, %g)°", m.state.fromDeg[0], m.state.fromDeg[1],
+          m.state.fromDeg[2], m.state.toDeg[0], m.state.toDeg[1], m.state.toDeg[2]);
   // Hidden with the turns: from the shortest turn the long way's 360° − it is a subtraction.
-  if (!(hidden & kTurns)) ImGui::Text("the shortest turn from A to B: %.1f°", m.run->shortestDeg());
+  if (!(hidden & kTurns)) wrapped("the shortest turn from A to B: %.1f°", m.run->shortestDeg());
   shortWayLine(m, hidden);
   if (hidden & kTurns) {
     hiddenUntilRevealed("how far each path turns");
   } else {
-    ImGui::TextColored(kDim, "path");
+    wrapped(kDim, "path");
     ImGui::SameLine(90 * uiUnit());
-    ImGui::TextColored(kDim, " length     |ω| now   max/mean  to go");
+    wrapped(kDim, " length     |ω| now   max/mean  to go");
     for (Interpolation method : kInterpolations) pathRow(m, method);
     if (shows(m.state.show, Interpolation::Nlerp) && !m.run->path(Interpolation::Nlerp).lengthDeg) {
-      ImGui::TextColored(kBad, "nlerp is undefined at s = 0.5: its straight line passes");
-      ImGui::TextColored(kBad, "through the zero quaternion (q_B = −q_A)");
+      wrapped(kBad, "nlerp is undefined at s = 0.5: its straight line passes");
+      wrapped(kBad, "through the zero quaternion (q_B = −q_A)");
     }
   }
   ImGui::Separator();
@@ -109,8 +108,8 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
 }
 
 void drawControls(InterpolateState& s, Widgets& widgets) {
-  ImGui::Text("sequence");
-  ImGui::SameLine();
+  wrapped("sequence");
+  ui::sameLineIfFits(100 * uiUnit());  // the picker's combo
   // Switching intrinsic ↔ extrinsic keeps both attitudes: B's angles reverse with A's.
   const bool intrinsic = s.sequence.intrinsic;
   ui::sequencePicker(s.sequence, s.fromDeg[0], s.fromDeg[2], widgets);
@@ -118,7 +117,7 @@ void drawControls(InterpolateState& s, Widgets& widgets) {
   widgets.triple("A", "from", s.fromDeg.data(), -180.0, 180.0, "%.1f°");
   widgets.triple("B", "to", s.toDeg.data(), -180.0, 180.0, "%.1f°");
   widgets.checkbox("short way: flip q_B to q_A's side", s.shortWay);
-  ImGui::Text("show");
+  wrapped("show");
   const struct {
     InterpolationShow show;
     const char* label;
@@ -127,7 +126,7 @@ void drawControls(InterpolateState& s, Widgets& widgets) {
                  {InterpolationShow::Slerp, "slerp"},
                  {InterpolationShow::Nlerp, "nlerp"}};
   for (const auto& c : choices) {
-    ImGui::SameLine();
+    ui::sameLineIfFits(ui::radioButtonWidth(c.label));
     if (ImGui::RadioButton(c.label, s.show == c.show) && s.show != c.show) {
       s.show = c.show;
       widgets.changed = true;

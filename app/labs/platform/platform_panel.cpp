@@ -50,13 +50,16 @@ std::vector<PlotSeries> seriesOf(const std::array<std::vector<double>, N>& value
 }
 
 void lamp(const char* name, bool lit, const ImVec4& color) {
-  ImGui::SameLine();
-  ImGui::TextColored(lit ? color : kDim, lit ? "[%s]" : " %s ", name);
+  const std::string text = lit ? "[" + std::string(name) + "]" : " " + std::string(name) + " ";
+  ui::sameLineIfFits(ImGui::CalcTextSize(text.c_str()).x);
+  wrapped(lit ? color : kDim, "%s", text.c_str());
 }
 
 // Where the four gimbals' half of the table starts, at size unit 1: clear of the three's
 // widest rate, "none".
 constexpr float kFourColumn = 218.0f;
+// A table's own width: its name, angle and rate columns.
+constexpr float kCellWidth = 215.0f;
 
 // One cell of the gimbal table at (x, y) in the window: a name, an angle and its signed rate
 // ("none" where none exists: the outer and inner of the three at lock).
@@ -79,47 +82,65 @@ void drawNow(const PlatformModel& m, Readouts hidden) {
   const PlatformRun& run = *m.run;
   const PlatformSample& s = m.now();
   const std::size_t i = m.index;
-  ImGui::Text("t = %.2f s of %.0f s   path: %s", s.t, m.state.duration, pathName(m.state.path));
+  wrapped("t = %.2f s of %.0f s   path: %s", s.t, m.state.duration, pathName(m.state.path));
   // The middle gimbal's own angle, as the table gives it; the lamps watch its size.
-  ImGui::Text("middle %+.2f°", printable(run.threeDeg[1][i], 2));
+  wrapped("middle %+.2f°", printable(run.threeDeg[1][i], 2));
   lamp("GIMBAL LOCK", run.middleDeg[i] > kLampDeg, kWarn);
   lamp("COARSE ALIGN", run.middleDeg[i] > kCoarseAlignDeg, kBad);
   lamp("LOCK", s.threeLocked, kPinned);
-  ImGui::TextColored(kDim, "3 gimbals   angle  °/s");
-  ImGui::SameLine(ImGui::GetCursorPosX() + kFourColumn * uiUnit());
-  ImGui::TextColored(kDim, "4 gimbals   angle  °/s");
-  const float left = ImGui::GetCursorPosX() / uiUnit();
-  for (std::size_t k = 0; k < 4; ++k) {
-    const float y = ImGui::GetCursorPosY();
-    const int n = static_cast<int>(k);
-    if (k < 3) {
-      std::optional<double> rate;  // at lock only the middle gimbal's exists
-      if (s.threeRates) {
-        rate = rad2deg((*s.threeRates)[n]);
-      } else if (k == 1) {
-        rate = rad2deg(s.threeMiddleRate);
-      }
-      cell(left, y, kThreeNames[k], run.threeDeg[k][i], rate, colorOf(kThreeRoles[k]));
-    }
-    if (k == 2 && (hidden & kInnerRoll)) {
-      ImGui::SetCursorPos(ImVec2((left + kFourColumn) * uiUnit(), y));
-      ImGui::TextColored(kDim, "inner roll: reveal to see");
-      continue;
-    }
-    cell(left + kFourColumn, y, kFourNames[k], run.fourDeg[k][i],
-         s.fourRates ? std::optional(rad2deg((*s.fourRates)[n])) : std::nullopt,
-         colorOf(kFourRoles[k]));
+  // The two tables side by side where they fit, else the four gimbals' below the three's.
+  const float u = uiUnit();
+  const bool beside = ui::roomLeft() >= (kFourColumn + kCellWidth) * u;
+  const auto header = [](const char* gimbals) {
+    ImGui::TextColored(kDim, "%s   angle  °/s", gimbals);
+  };
+  header("3 gimbals");
+  if (beside) {
+    ImGui::SameLine(ImGui::GetCursorPosX() + kFourColumn * u);
+    header("4 gimbals");
   }
-  ImGui::Text("largest rate so far: 3 gimbals %.0f°/s, 4 gimbals %.0f°/s",
-              run.largestThreeRateDeg[i], run.largestFourRateDeg[i]);
-  ImGui::Text("past 70°: %.2f s   past 85°: %.2f s", run.past70[i], run.past85[i]);
+  const float left = ImGui::GetCursorPosX() / u;
+  const auto threeRow = [&](std::size_t k, float y) {
+    std::optional<double> rate;  // at lock only the middle gimbal's exists
+    if (s.threeRates) {
+      rate = rad2deg((*s.threeRates)[static_cast<int>(k)]);
+    } else if (k == 1) {
+      rate = rad2deg(s.threeMiddleRate);
+    }
+    cell(left, y, kThreeNames[k], run.threeDeg[k][i], rate, colorOf(kThreeRoles[k]));
+  };
+  const float fourLeft = beside ? left + kFourColumn : left;
+  const auto fourRow = [&](std::size_t k, float y) {
+    if (k == 2 && (hidden & kInnerRoll)) {
+      ImGui::SetCursorPos(ImVec2(fourLeft * u, y));
+      ImGui::TextColored(kDim, "inner roll: reveal to see");
+      return;
+    }
+    cell(fourLeft, y, kFourNames[k], run.fourDeg[k][i],
+         s.fourRates ? std::optional(rad2deg((*s.fourRates)[static_cast<int>(k)])) : std::nullopt,
+         colorOf(kFourRoles[k]));
+  };
+  if (beside) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      const float y = ImGui::GetCursorPosY();
+      if (k < 3) threeRow(k, y);
+      fourRow(k, y);
+    }
+  } else {
+    for (std::size_t k = 0; k < 3; ++k) threeRow(k, ImGui::GetCursorPosY());
+    header("4 gimbals");
+    for (std::size_t k = 0; k < 4; ++k) fourRow(k, ImGui::GetCursorPosY());
+  }
+  wrapped("largest rate so far: 3 gimbals %.0f°/s, 4 gimbals %.0f°/s", run.largestThreeRateDeg[i],
+          run.largestFourRateDeg[i]);
+  wrapped("past 70°: %.2f s   past 85°: %.2f s", run.past70[i], run.past85[i]);
   if (s.threeLocked) {
     const Eigen::Vector3d lost = lostAxis(s.three);
     const Eigen::Vector3d body = s.q.toActive().transpose() * lost;
-    ImGui::TextColored(kPinned, "LOCK: cannot follow a turn about (%.2f, %.2f, %.2f),",
-                       printable(lost[0], 2), printable(lost[1], 2), printable(lost[2], 2));
-    ImGui::TextColored(kPinned, "  the vehicle's (%.2f, %.2f, %.2f)", printable(body[0], 2),
-                       printable(body[1], 2), printable(body[2], 2));
+    wrapped(kPinned, "LOCK: cannot follow a turn about (%.2f, %.2f, %.2f),", printable(lost[0], 2),
+            printable(lost[1], 2), printable(lost[2], 2));
+    wrapped(kPinned, "  the vehicle's (%.2f, %.2f, %.2f)", printable(body[0], 2),
+            printable(body[1], 2), printable(body[2], 2));
   }
 }
 
@@ -174,14 +195,14 @@ void drawControls(PlatformState& s, Widgets& widgets) {
   widgets.number("outer roll limit", "servo-limit", s.servoLimitDegPerS, kMinServoLimit,
                  kMaxServoLimit, "%.0f °/s",
                  ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
-  ImGui::Text("show");
-  ImGui::SameLine();
+  wrapped("show");
+  ui::sameLineIfFits(ui::radioButtonWidth("3 gimbals"));
   if (ImGui::RadioButton("3 gimbals", s.view == PlatformView::Three) &&
       s.view != PlatformView::Three) {
     s.view = PlatformView::Three;
     widgets.changed = true;
   }
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::radioButtonWidth("4 gimbals"));
   if (ImGui::RadioButton("4 gimbals", s.view == PlatformView::Four) &&
       s.view != PlatformView::Four) {
     s.view = PlatformView::Four;

@@ -40,13 +40,13 @@ PlotOptions timePlot(const char* title, const RatesRun& run, const RateSample& s
 
 void ratesLine(const RateSample& sample) {
   if (!sample.referenceRates) {
-    ImGui::TextColored(kPinned, "the Euler rates do not exist: gimbal lock");
+    wrapped(kPinned, "the Euler rates do not exist: gimbal lock");
     return;
   }
   const Eigen::Vector3d r = rad2deg(1.0) * *sample.referenceRates;
   // d/dt rather than a dot: ImGui draws a combining dot at one height, inside a tall β.
-  ImGui::Text("dα/dt = %.1f   dβ/dt = %.1f   dγ/dt = %.1f °/s", printable(r[0], 1),
-              printable(r[1], 1), printable(r[2], 1));
+  wrapped("dα/dt = %.1f   dβ/dt = %.1f   dγ/dt = %.1f °/s", printable(r[0], 1), printable(r[1], 1),
+          printable(r[2], 1));
 }
 
 // The rate matrix at the reference's attitude (core rateMatrix): body ω = E·(α̇, β̇, γ̇),
@@ -54,7 +54,7 @@ void ratesLine(const RateSample& sample) {
 // 1/det E in the warning colours once they pass 2 and 10.
 void rateMatrixSection(const RatesState& state, const RateSample& sample, Readouts hidden) {
   ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-  if (!ImGui::CollapsingHeader("the rate matrix: ω = E·(dα/dt, dβ/dt, dγ/dt)")) return;
+  if (!ui::collapsingHeader("the rate matrix: ω = E·(dα/dt, dβ/dt, dγ/dt)")) return;
   const Eigen::Matrix3d E = rateMatrix(state.sequence, sample.referenceEuler.angles);
   const double det = E.determinant();
   numberTable("E", E, 4);
@@ -63,16 +63,16 @@ void rateMatrixSection(const RatesState& state, const RateSample& sample, Readou
   const double beta = sample.referenceEuler.angles[1];
   const double trig = proper ? std::sin(beta) : std::cos(beta);
   const char* sign = std::abs(trig) < 1e-12 || det * trig > 0 ? "" : "−";
-  ImGui::Text("det E = %.4f = %s%s β", printable(det), sign, proper ? "sin" : "cos");
+  wrapped("det E = %.4f = %s%s β", printable(det), sign, proper ? "sin" : "cos");
   if (hidden & kLockFactor) {
     hiddenUntilRevealed("E⁻¹, the Euler rates' matrix");
     return;
   }
   if (sample.referenceAtLock()) {
-    ImGui::TextColored(kPinned, "det E = 0: E has no inverse, the Euler rates do not exist");
+    wrapped(kPinned, "det E = 0: E has no inverse, the Euler rates do not exist");
     return;
   }
-  ImGui::Text("(dα/dt, dβ/dt, dγ/dt) = E⁻¹·ω, E⁻¹ =");
+  wrapped("(dα/dt, dβ/dt, dγ/dt) = E⁻¹·ω, E⁻¹ =");
   const Eigen::Matrix3d inverse = E.inverse();
   numberTable("E inverse", inverse, 2, [&](Eigen::Index r, Eigen::Index c) {
     const double size = std::abs(inverse(r, c));
@@ -82,26 +82,22 @@ void rateMatrixSection(const RatesState& state, const RateSample& sample, Readou
           "entries with 1/det E in them grow without bound near lock (coloured past 2, then 10)");
 }
 
-void errorText(const char* what, double deg, const ImVec4& color) {
-  ImGui::TextColored(color, "%s", what);
-  ImGui::SameLine();
-  if (deg < 1e-3) {
-    ImGui::Text("%.1e°", deg);
-  } else {
-    ImGui::TextColored(deg > 1.0 ? kBad : ImVec4(1, 1, 1, 1), "%.3f°", deg);
-  }
+// An integration's name in its colour and how far off it is: a pair of a row's terms.
+std::vector<ui::Term> errorTerms(const char* what, double deg, const ImVec4& color) {
+  char value[32];
+  std::snprintf(value, sizeof value, deg < 1e-3 ? "%.1e°" : "%.3f°", deg);
+  return {{what, color}, {value, deg > 1.0 ? kBad : ImVec4(1, 1, 1, 1)}};
 }
 
 }  // namespace
 
 void drawReadout(const RatesState& state, const RateSample& sample, const RatesRun& run,
                  const PanelStyle&, Readouts hidden) {
-  ImGui::Text("t = %.2f s of %.0f s,  h = %.0f ms", sample.t, state.duration,
-              1000.0 * state.stepSeconds);
+  wrapped("t = %.2f s of %.0f s,  h = %.0f ms", sample.t, state.duration,
+          1000.0 * state.stepSeconds);
   const Eigen::Vector3d euler = rad2deg(1.0) * sample.referenceEuler.angles;
-  ImGui::TextColored(kDim, "reference %s: α = %.1f°  β = %.3f°  γ = %.1f°",
-                     state.sequence.name().c_str(), printable(euler[0], 1), euler[1],
-                     printable(euler[2], 1));
+  wrapped(kDim, "reference %s: α = %.1f°  β = %.3f°  γ = %.1f°", state.sequence.name().c_str(),
+          printable(euler[0], 1), euler[1], printable(euler[2], 1));
   // The Euler rates carry 1/|det[a1 a2 a3]|: 1/|cos β| (Tait–Bryan) or 1/|sin β| (proper
   // Euler), which is 1/sin of the distance to lock either way.
   const double distance = rad2deg(sample.referenceEuler.distanceToLock);
@@ -114,31 +110,34 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
   if (hidden & kLockFactor) {
     hiddenUntilRevealed("the factor the Euler rates carry");
   } else {
-    ImGui::TextColored(lockColor, "1/%s β = %s   (%.3f° from lock)",
-                       state.sequence.isProperEuler() ? "sin" : "cos", factor, distance);
+    wrapped(lockColor, "1/%s β = %s   (%.3f° from lock)",
+            state.sequence.isProperEuler() ? "sin" : "cos", factor, distance);
   }
   ratesLine(sample);
   rateMatrixSection(state, sample, hidden);
-  ImGui::Text("|dq/dt| = %.4f /s = |ω|/2, bounded",
-              quaternionRate(sample.reference, comparisonOf(state).omega).norm());
+  wrapped("|dq/dt| = %.4f /s = |ω|/2, bounded",
+          quaternionRate(sample.reference, comparisonOf(state).omega).norm());
   if (hidden & kErrors) {
     hiddenUntilRevealed("the integrations' errors");
   } else {
-    errorText("off: quaternion RK4", sample.errRk4Deg, kRk4Text);
-    ImGui::SameLine();
-    errorText("  Euler-angle RK4", sample.errEulerDeg, kEulerText);
-    errorText("axis-angle RK4", sample.errAxisAngleDeg, kAxisAngleText);
-    ImGui::SameLine();
-    ImGui::TextColored(kDim, "  at φ = %.1f°", rad2deg(sample.angleIntegrated));
+    std::vector<ui::Term> row = errorTerms("off: quaternion RK4", sample.errRk4Deg, kRk4Text);
+    for (ui::Term& t : errorTerms("Euler-angle RK4", sample.errEulerDeg, kEulerText))
+      row.push_back(std::move(t));
+    ui::terms(row);
+    row = errorTerms("axis-angle RK4", sample.errAxisAngleDeg, kAxisAngleText);
+    char at[32];
+    std::snprintf(at, sizeof at, "at φ = %.1f°", rad2deg(sample.angleIntegrated));
+    row.push_back({at, kDim});
+    ui::terms(row);
     wrapped(kDim, "its rates da/dt = ½[a× − cot(φ/2) a×a×]ω, dφ/dt = aᵀω have no value at φ = 0");
   }
   if (sample.eulerFailedAt && !(hidden & kErrors)) {
-    ImGui::TextColored(kBad, "Euler RK4 stopped at t = %.2f s: a stage hit the lock",
-                       static_cast<double>(*sample.eulerFailedAt) * state.stepSeconds);
+    wrapped(kBad, "Euler RK4 stopped at t = %.2f s: a stage hit the lock",
+            static_cast<double>(*sample.eulerFailedAt) * state.stepSeconds);
   }
   if (sample.axisAngleFailedAt && !(hidden & kErrors)) {
-    ImGui::TextColored(kBad, "axis-angle RK4 stopped at t = %.2f s: a stage hit φ = 0",
-                       static_cast<double>(*sample.axisAngleFailedAt) * state.stepSeconds);
+    wrapped(kBad, "axis-angle RK4 stopped at t = %.2f s: a stage hit φ = 0",
+            static_cast<double>(*sample.axisAngleFailedAt) * state.stepSeconds);
   }
 
   const RatesRun::Series& s = run.series();
@@ -170,7 +169,7 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
 
   // The table of docs/math.md §4, from the core.
   if (hidden & kLockFactor) return;
-  ImGui::TextColored(kDim, "dα/dt for r = 1 rad/s, γ = 45° (Z-Y-X), rad/s:");
+  wrapped(kDim, "dα/dt for r = 1 rad/s, γ = 45° (Z-Y-X), rad/s:");
   std::string row;
   for (const AlphaRateRow& r : lessonAlphaRateTable()) {
     char cell[48];
@@ -181,16 +180,16 @@ void drawReadout(const RatesState& state, const RateSample& sample, const RatesR
                   r.alphaDot);
     row += cell;
   }
-  ImGui::TextColored(kDim, "%s", row.c_str());
+  wrapped(kDim, "%s", row.c_str());
 }
 
 void drawControls(RatesState& state, Widgets& widgets) {
-  ImGui::Text("body rates ω");
+  wrapped("body rates ω");
   widgets.number("p", "p", state.omegaDegPerS[0], -90.0, 90.0, "%.2f °/s");
   widgets.number("q", "q", state.omegaDegPerS[1], -90.0, 90.0, "%.2f °/s");
   widgets.number("r", "r", state.omegaDegPerS[2], -90.0, 90.0, "%.2f °/s");
-  ImGui::Text("start");
-  ImGui::SameLine();
+  wrapped("start");
+  ui::sameLineIfFits(100 * uiUnit());  // the picker's combo
   ui::sequencePicker(state.sequence, state.startDeg[0], state.startDeg[2], widgets);
   widgets.angle("α₀", "start-alpha", state.startDeg[0], -180.0, 180.0);
   widgets.angle("β₀", "start-beta", state.startDeg[1], -180.0, 180.0);
