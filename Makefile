@@ -32,7 +32,7 @@ THREE_DIR := tests/peers/three
 WEB_TESTS_DIR := tests/web
 
 .PHONY: deps debian-deps run-deps web-deps package-deps sanitize-deps build test sanitize fuzz soak run bench \
-  screenshots animations format clean web web-serve install package print-packages
+  screenshots animations contact-sheet format clean web web-serve install package print-packages
 
 deps: debian-deps $(THREE_DIR)/node_modules/.package-lock.json $(WEB_TESTS_DIR)/node_modules/.package-lock.json
 
@@ -220,6 +220,11 @@ bench: deps build
 	./$(BUILD_DIR)/tests/bench/gimbal-bench
 	./$(BUILD_DIR)/tests/bench/gimbal-snapshot-bench
 	tests/bench/gif_bench.sh $(GL)
+
+# Every preset at each classroom size and font scale, tiled one PNG a size, to look at
+# (tools/contact_sheet.py).
+contact-sheet: deps build
+	tools/contact_sheet.py $(GL) $(BUILD_DIR)/contact-sheets
 
 # The README's animations: sweeps of the states in assets/animations/ as GIFs in
 # screenshots/ (open each before committing it).

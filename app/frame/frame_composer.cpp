@@ -12,7 +12,7 @@ labs::FrameLayout composeFrame(AppState& state, const labs::Labs& labs, const Fr
                                render::Overlay& overlay, render::Framebuffer& target) {
   const auto layoutNow = [&] {
     return labs::frameLayout(spec.width, spec.height, spec.uiUnit.value_or(ui::uiUnit()),
-                             state.showPanels, spec.sidebarRight);
+                             state.showPanels, spec.sidebarRight, spec.sheetShare);
   };
   // The panels run first, so the scene drawn below already shows what they changed. The
   // lab's view is derived once, unless the panels change the state.

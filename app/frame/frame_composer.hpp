@@ -21,6 +21,7 @@ struct FrameSpec {
   // The panels' size unit; unset, the overlay's own once its frame has begun (ui::uiUnit()).
   std::optional<float> uiUnit;
   bool sidebarRight = false;
+  float sheetShare = labs::kDefaultSheetShare;  // portrait: the panels' share of the height
   bool highContrast = false;
   // A fresh overlay (snapshot's) first runs the panels in settling frames (Overlay::settle).
   bool settle = false;

@@ -189,8 +189,9 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
     go(step_, state);
     changed = true;
   }
-  ImGui::SameLine();
-  if (ImGui::Button(step_ + 1 < stepCount() ? "next (N) >" : "finish (N) >")) {
+  const char* forward = step_ + 1 < stepCount() ? "next (N) >" : "finish (N) >";
+  ui::sameLineIfFits(ui::buttonWidth(forward));
+  if (ImGui::Button(forward)) {
     next(state);
     changed = true;
   }

@@ -3,6 +3,7 @@
 #include <imgui_internal.h>  // the window's content extent, for PanelResult::overflowPx
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace gimbal::labs {
@@ -16,6 +17,40 @@ namespace {
 constexpr float kSidebarWidth = 520.0f;
 // It never takes more than this share of the framebuffer, so the scene keeps the rest.
 constexpr float kMaxSidebarShare = 0.42f;
+// The portrait sheet's handle, at size unit 1: tall enough for a finger.
+constexpr float kSheetHandle = 24.0f;
+
+// The bar across the top of the portrait sheet that a drag (a finger) moves up or down:
+// while it is held, how far from where it was pressed. (Not the pointer's motion frame by
+// frame: a finger's press comes with a jump from wherever the pointer was.)
+std::optional<float> sheetHandle(const FrameLayout& layout) {
+  const float u = ui::uiUnit();
+  ImGui::SetNextWindowPos(
+      ImVec2(layout.sidebarPosition.x, layout.sidebarPosition.y - layout.sheetHandle),
+      ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(layout.sidebarSize.x, layout.sheetHandle), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(1.0f);
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                      ImGuiWindowFlags_NoSavedSettings |
+                                      ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  std::optional<float> dragged;
+  if (ImGui::Begin("panel sheet handle", nullptr, kFlags)) {
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##handle", ImVec2(layout.sidebarSize.x, layout.sheetHandle));
+    if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
+      ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+    }
+    if (ImGui::IsItemActive()) dragged = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f).y;
+    const float middle = at.x + layout.sidebarSize.x / 2, y = at.y + layout.sheetHandle / 2;
+    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(middle - 28 * u, y - 3 * u),
+                                              ImVec2(middle + 28 * u, y + 3 * u),
+                                              ImGui::GetColorU32(ImGuiCol_TextDisabled), 3 * u);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+  return dragged;
+}
 
 void button(PanelResult& result, const char* label, Command command, bool sameLine = true) {
   if (sameLine) ui::sameLineIfFits(ui::buttonWidth(label));
@@ -29,7 +64,7 @@ bool section(const char* title) {
 }
 
 void scenePicker(AppState& state, const Labs& labs, PanelResult& result) {
-  ImGui::SetNextItemWidth(260 * ui::uiUnit());
+  ImGui::SetNextItemWidth(ui::sliderWidth("scene", 260 * ui::uiUnit()));
   if (ImGui::BeginCombo("scene", labs.of(state.lab).title())) {
     for (const auto& lab : labs.all()) {
       const bool shown = lab.get() == &labs.of(state.lab);
@@ -76,11 +111,23 @@ void drawControls(AppState& state, const Labs& labs, const PanelOptions& options
 
 }  // namespace
 
-FrameLayout frameLayout(int width, int height, float unit, bool panels, bool sidebarRight) {
+FrameLayout frameLayout(int width, int height, float unit, bool panels, bool sidebarRight,
+                        float sheetShare) {
   FrameLayout layout;
   layout.scene = {0, 0, width, height};
   layout.sidebar = panels;
   if (!panels) return layout;
+  if (height > width) {
+    const float share = std::clamp(sheetShare, kMinSheetShare, kMaxSheetShare);
+    const int sheet = static_cast<int>(std::lround(share * static_cast<float>(height)));
+    layout.sheet = true;
+    layout.sheetHandle = std::round(kSheetHandle * unit);
+    layout.scene = {0, 0, width, height - sheet};
+    layout.sidebarPosition = ImVec2(0.0f, static_cast<float>(height - sheet) + layout.sheetHandle);
+    layout.sidebarSize =
+        ImVec2(static_cast<float>(width), static_cast<float>(sheet) - layout.sheetHandle);
+    return layout;
+  }
   const int side = static_cast<int>(std::min(kSidebarWidth * unit, kMaxSidebarShare * width));
   layout.sidebarPosition = ImVec2(sidebarRight ? static_cast<float>(width - side) : 0.0f, 0.0f);
   layout.sidebarSize = ImVec2(static_cast<float>(side), static_cast<float>(height));
@@ -106,6 +153,7 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
                         const LabView& view, ImFont* bigFont, const PanelOptions& options) {
   PanelResult result;
   if (!layout.sidebar) return result;
+  if (layout.sheet) result.sheetDragPx = sheetHandle(layout);
   ImGui::SetNextWindowPos(layout.sidebarPosition, ImGuiCond_Always);
   ImGui::SetNextWindowSize(layout.sidebarSize, ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(1.0f);
@@ -126,6 +174,15 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
     const float rows = window->DC.CursorMaxPos.x - window->DC.CursorStartPos.x;
     const float room = window->InnerRect.GetWidth() - 2.0f * window->WindowPadding.x;
     result.overflowPx = std::max(0.0f, rows - room);
+    // A drag on the panels' background (not on a control) scrolls them: one finger on a
+    // phone or a tablet, which has no wheel and barely a scrollbar.
+    // (ImGui makes a press on the background the window's own move, though it cannot move.)
+    const ImGuiID active = ImGui::GetActiveID();
+    if (ImGui::IsWindowHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem) &&
+        ImGui::IsMouseDragging(ImGuiMouseButton_Left) &&
+        (active == 0 || active == window->MoveId)) {
+      ImGui::SetScrollY(ImGui::GetScrollY() - ImGui::GetIO().MouseDelta.y);
+    }
   }
   ImGui::End();
   return result;

@@ -19,14 +19,23 @@
 namespace gimbal::labs {
 
 // Where the sidebar and the scene go in a width × height framebuffer (pixels, which are
-// ImGui's coordinates here). `unit` is the panels' size unit (ui::uiUnit()).
+// ImGui's coordinates here). `unit` is the panels' size unit (ui::uiUnit()). Landscape: the
+// sidebar beside the scene, on the left or the right. Portrait (taller than wide, a phone or
+// a tablet held upright): the scene on top and the panels below it across the width, as a
+// sheet `sheetShare` of the height tall (within kMinSheetShare..kMaxSheetShare) with a
+// handle above it that drags it taller or shorter.
+inline constexpr float kDefaultSheetShare = 0.45f;
+inline constexpr float kMinSheetShare = 0.2f, kMaxSheetShare = 0.8f;
 struct FrameLayout {
   scene::Viewport scene;   // the whole framebuffer when there is no sidebar
   bool sidebar = false;    // the panels are shown
   ImVec2 sidebarPosition;  // top-left corner
   ImVec2 sidebarSize;
+  bool sheet = false;        // portrait: the panels are a sheet below the scene
+  float sheetHandle = 0.0f;  // the handle's height, above sidebarPosition
 };
-FrameLayout frameLayout(int width, int height, float unit, bool panels, bool sidebarRight);
+FrameLayout frameLayout(int width, int height, float unit, bool panels, bool sidebarRight,
+                        float sheetShare = kDefaultSheetShare);
 
 struct PanelOptions {
   bool playing = false;  // the lab plays: the button says "pause"
@@ -48,6 +57,9 @@ struct PanelResult {
   // How far the widest row reaches past the sidebar's inner edge, pixels; 0 when every row
   // fits. A row that does not is cut, and scrolls the sidebar sideways.
   float overflowPx = 0.0f;
+  // While the sheet's handle is held: how far the pointer has gone from where it was
+  // pressed, pixels (down positive).
+  std::optional<float> sheetDragPx;
 };
 
 // The sidebar at `layout`: readouts from `view` (the view of `state`), controls editing

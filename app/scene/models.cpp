@@ -204,13 +204,18 @@ Models buildModels() {
 }  // namespace biplane
 
 Color axisColor(int axis) {
-  static const std::array<Color, 3> colors{Color{0.90f, 0.16f, 0.12f}, Color{0.18f, 0.72f, 0.22f},
+  // Red, green and blue as the convention has them, the red darker and the green lighter
+  // than the pure hues, so that with a red–green deficiency they still differ in lightness
+  // (tests/scene/palette_test.cpp).
+  static const std::array<Color, 3> colors{Color{0.85f, 0.30f, 0.30f}, Color{0.20f, 0.85f, 0.20f},
                                            Color{0.18f, 0.38f, 0.95f}};
   return colors[static_cast<std::size_t>(axis)];
 }
 
 Color ringColor(int ring, int axis) {
-  return ring == 2 ? Color(0.5f * axisColor(axis) + Color::Constant(0.5f)) : axisColor(axis);
+  // The inner ring lighter, enough that it stays apart from an outer ring about the same
+  // axis (Z-X-Z) for tritanopes too.
+  return ring == 2 ? Color(0.4f * axisColor(axis) + Color::Constant(0.6f)) : axisColor(axis);
 }
 
 const Models& models() {

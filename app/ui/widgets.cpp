@@ -56,7 +56,8 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
     if (end == std::string_view::npos) end = text.size();
     std::string line;
     for (std::size_t at = start; at < end;) {
-      // A word runs to a space, unless what the space parts is an "=" and its sides, an
+      // A word runs to a space, unless what the space parts is an "=" and what it follows
+      // (a line may end with "=", as in typeset mathematics, but never start with one), an
       // opening bracket and what it opens, or a number and its unit.
       const auto spaceAfter = [&](std::size_t from) { return std::min(text.find(' ', from), end); };
       std::size_t space = spaceAfter(at);
@@ -64,8 +65,9 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
       while (space < end) {
         const std::size_t next = spaceAfter(space + 1);
         const std::string_view following = text.substr(space + 1, next - space - 1);
-        const bool glued =
-            piece == "=" || piece.back() == '(' || following == "=" || following.rfind("°", 0) == 0;
+        // (Two spaces in a row part an empty word.)
+        const bool glued = (!piece.empty() && piece.back() == '(') || following == "=" ||
+                           following.rfind("°", 0) == 0;
         if (!glued) break;
         piece = following;
         space = next;
@@ -89,6 +91,8 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
 
 namespace {
 
+float textWidth(std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; }
+
 // The panel's visible right edge, in the window's coordinates (as GetCursorPosX): less the
 // padding and a vertical scrollbar's width, so rows fit whether or not one shows.
 float visibleRight() {
@@ -99,11 +103,8 @@ float visibleRight() {
 
 void wrappedText(const ImVec4& color, const char* text) {
   const float width = std::max(roomLeft(), 10.0f * uiUnit());
-  const auto measure = [](std::string_view s) {
-    return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x;
-  };
   ImGui::PushStyleColor(ImGuiCol_Text, color);
-  for (const std::string& line : wrapLines(text, width, measure))
+  for (const std::string& line : wrapLines(text, width, textWidth))
     ImGui::TextUnformatted(line.c_str());
   ImGui::PopStyleColor();
 }
@@ -117,11 +118,8 @@ bool collapsingHeader(const char* title, bool* open, ImGuiTreeNodeFlags flags) {
   // The arrow and the padding before the text, and the close button's room if it has one.
   const float inset = ImGui::GetFontSize() + 2 * style.FramePadding.x +
                       (open ? ImGui::GetFontSize() + style.FramePadding.x : 0.0f);
-  const auto measure = [](std::string_view s) {
-    return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x;
-  };
   std::string label;
-  for (const std::string& line : wrapLines(title, roomLeft() - inset, measure)) {
+  for (const std::string& line : wrapLines(title, roomLeft() - inset, textWidth)) {
     label += (label.empty() ? "" : "\n") + line;
   }
   label += std::string("###") + title;
@@ -185,6 +183,18 @@ void wrapped(const char* format, ...) {
 
 void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
                  const std::function<ImVec4(Eigen::Index, Eigen::Index)>& color) {
+  // Fewer decimals where the table would be wider than the panel (a big font in a narrow
+  // sidebar), down to one: its columns all as wide as the widest entry.
+  const auto tableWidth = [&](int d) {
+    float widest = 0.0f;
+    for (Eigen::Index i = 0; i < m.size(); ++i) {
+      char cell[48];
+      std::snprintf(cell, sizeof cell, "% .*f", d, printable(m.data()[i], d));
+      widest = std::max(widest, ImGui::CalcTextSize(cell).x);
+    }
+    return static_cast<float>(m.cols()) * (widest + 2 * ImGui::GetStyle().CellPadding.x + 1.0f);
+  };
+  while (decimals > 1 && tableWidth(decimals) > roomLeft()) --decimals;
   if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
                          ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
                              ImGuiTableFlags_NoHostExtendX)) {
@@ -201,7 +211,10 @@ void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
   ImGui::EndTable();
 }
 
-void textWithBars(const std::string& text) {
+namespace {
+
+// One line of textWithBars.
+void lineWithBars(const std::string& text) {
   static const std::string kMacron = "\u0304";
   std::string plain;
   std::vector<std::size_t> barred;  // where in `plain` each barred letter ends
@@ -227,6 +240,13 @@ void textWithBars(const std::string& text) {
     draw->AddLine(ImVec2(left + 0.1f * size, y), ImVec2(right - 0.05f * size, y), color,
                   std::max(1.0f, 0.07f * size));
   }
+}
+
+}  // namespace
+
+void textWithBars(const std::string& text) {
+  for (const std::string& line : wrapLines(text, std::max(roomLeft(), 10.0f * uiUnit()), textWidth))
+    lineWithBars(line);
 }
 
 void hiddenUntilRevealed(const char* what) {
@@ -314,7 +334,18 @@ void Widgets::choices(const char* what, double& value,
 }
 
 void Widgets::checkbox(const char* label, bool& value) {
-  if (ImGui::Checkbox(label, &value)) changed = true;
+  if (radioButtonWidth(label) <= roomLeft()) {
+    if (ImGui::Checkbox(label, &value)) changed = true;
+    return;
+  }
+  // Too long for the row: the box, and beside it the label wrapped in a column of its own.
+  ImGui::PushID(label);
+  if (ImGui::Checkbox("##box", &value)) changed = true;
+  ImGui::PopID();
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::BeginGroup();
+  wrapped("%s", label);
+  ImGui::EndGroup();
 }
 
 }  // namespace gimbal::ui

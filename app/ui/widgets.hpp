@@ -45,8 +45,9 @@ void wrapped(const ImVec4& color, const char* format, ...) IM_FMTARGS(2);
 // The same in the theme's text colour.
 void wrapped(const char* format, ...) IM_FMTARGS(1);
 // `text` broken into lines no wider than `width` as `measure` gives widths: at spaces and
-// newlines only, and never beside an "=" or before a unit that starts with "°" (so
-// "α = 35.0 °/s" stays whole); a word wider than `width` keeps a line of its own.
+// newlines only, and never before an "=", after an opening bracket or before a unit that
+// starts with "°" (so "dγ/dt =" and "13.8 °/s" stay whole); a word wider than `width` keeps
+// a line of its own.
 std::vector<std::string> wrapLines(std::string_view text, float width,
                                    const std::function<float(std::string_view)>& measure);
 
@@ -89,14 +90,14 @@ class Transcript {
   Transcript* outer_;
 };
 
-// A matrix as a bordered table of numbers with `decimals` decimals, each entry in the colour
-// `color` gives it (white when there is none).
+// A matrix as a bordered table of numbers with `decimals` decimals (fewer if the table would
+// not fit the panel), each entry in the colour `color` gives it (white when there is none).
 void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
                  const std::function<ImVec4(Eigen::Index, Eigen::Index)>& color = nullptr);
 
-// A line of text whose combining macrons (U+0304, as in "Q̄") are drawn as bars over the
-// letters before them, above a capital's top: the font's own macron, made for lower case,
-// would sit on it.
+// Text whose combining macrons (U+0304, as in "Q̄") are drawn as bars over the letters
+// before them, above a capital's top (the font's own macron, made for lower case, would sit
+// on it); wrapped as wrapped() wraps.
 void textWithBars(const std::string& text);
 
 // A readout kept from view while the lesson question it answers is open.

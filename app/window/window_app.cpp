@@ -150,6 +150,7 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   spec.width = width;
   spec.height = height;
   spec.sidebarRight = sidebarRight_;
+  spec.sheetShare = sheetShare_;
   spec.highContrast = highContrast_;
   // The notices (on the foreground list) go on the screen only, after the blit: the app's
   // framebuffer, which F12 saves, keeps the pixels `snapshot` gives for this state.
@@ -196,6 +197,16 @@ bool WindowApp::drawPanels(const labs::LabView& view) {
   const labs::PanelResult result =
       labs::drawSidebar(frame_, state_, labs_, view, style.bigFont, panelOptions);
   for (ui::Command command : result.commands) perform(command);
+  if (result.sheetDragPx) {
+    // The handle follows the finger: the sheet grows as it is dragged up.
+    if (!sheetShareAtPress_) sheetShareAtPress_ = sheetShare_;
+    const float height = frame_.scene.height + frame_.sidebarSize.y + frame_.sheetHandle;
+    sheetShare_ = std::clamp(*sheetShareAtPress_ - *result.sheetDragPx / height,
+                             labs::kMinSheetShare, labs::kMaxSheetShare);
+    wake();
+  } else {
+    sheetShareAtPress_.reset();
+  }
   if (showHelp_) drawHelpOverlay(lab(), showHelp_);
   if (!headlessMode()) drawNotices();
   if (!result.changed && result.commands.empty()) return false;

@@ -164,6 +164,8 @@ class WindowApp {
   // Where the panels and the scene went in the last frame.
   labs::FrameLayout frame_;
   bool sidebarRight_ = false;
+  float sheetShare_ = labs::kDefaultSheetShare;  // portrait: the panels' sheet, dragged
+  std::optional<float> sheetShareAtPress_;        // while its handle is held
   // The camera preset in use; none when the mouse has moved the camera freely.
   std::optional<labs::CameraView> cameraView_ = labs::CameraView::Auto;
 

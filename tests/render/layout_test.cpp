@@ -26,8 +26,9 @@ namespace {
 struct Size {
   int width, height;
 };
-// 1024×768 and 1280×720 projectors, a 1366×768 laptop, a 1920×1080 screen.
-const std::vector<Size> kSizes = {{1024, 768}, {1280, 720}, {1366, 768}, {1920, 1080}};
+// 1024×768 and 1280×720 projectors, a 1366×768 laptop, a 1920×1080 screen, and a tablet
+// held upright (768×1024 CSS pixels at 1×; the panels a sheet below the scene).
+const std::vector<Size> kSizes = {{1024, 768}, {1280, 720}, {1366, 768}, {1920, 1080}, {768, 1024}};
 
 // The font scales checked: 1, the window's default, unless LAYOUT_SCALES lists others
 // ("1.5,2"): at those, rows are still cut (the closing notes of issue 22 say which).

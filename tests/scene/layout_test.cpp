@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "bare_imgui.hpp"
 #include "labs/panels.hpp"
@@ -75,6 +76,37 @@ TEST_F(ClassroomLayout, EveryPresetsSubjectIsInTheSceneViewportAndItsLabelsDoNot
 }
 
 // WCAG 2's own examples: black on white is 21:1, a colour on itself 1:1.
+// A phone or a tablet held upright: the scene on top across the width, the panels below it
+// as a sheet under its handle, the heights adding up; the sheet's share stays within its
+// limits however far it is dragged.
+TEST(PortraitLayout, TheSceneIsOnTopAndThePanelsASheetBelowIt) {
+  for (const Size size : {Size{780, 1688}, Size{1024, 1366}, Size{720, 721}}) {
+    for (const float share : {0.45f, 0.3f, 0.05f, 0.99f}) {
+      const FrameLayout layout = frameLayout(size.width, size.height, 2.0f, true, false, share);
+      const std::string where = std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                " at " + std::to_string(share);
+      ASSERT_TRUE(layout.sheet) << where;
+      EXPECT_EQ(layout.scene.x, 0) << where;
+      EXPECT_EQ(layout.scene.y, 0) << where;
+      EXPECT_EQ(layout.scene.width, size.width) << where;
+      EXPECT_EQ(layout.sidebarPosition.x, 0.0f) << where;
+      EXPECT_EQ(layout.sidebarSize.x, static_cast<float>(size.width)) << where;
+      EXPECT_EQ(layout.sheetHandle, 48.0f) << where;  // 24 units, for a finger
+      EXPECT_EQ(layout.sidebarPosition.y,
+                static_cast<float>(layout.scene.height) + layout.sheetHandle)
+          << where;
+      EXPECT_EQ(layout.sidebarPosition.y + layout.sidebarSize.y, static_cast<float>(size.height))
+          << where;
+      const float sheetShare =
+          (layout.sidebarSize.y + layout.sheetHandle) / static_cast<float>(size.height);
+      EXPECT_NEAR(sheetShare, std::clamp(share, kMinSheetShare, kMaxSheetShare), 1e-3f) << where;
+    }
+  }
+  // Square or wider: the sidebar beside the scene, as on every landscape screen.
+  EXPECT_FALSE(frameLayout(800, 800, 1.0f, true, false).sheet);
+  EXPECT_FALSE(frameLayout(780, 1688, 1.0f, false, false).sheet);  // no panels: all scene
+}
+
 TEST(HighContrast, ContrastRatioFollowsWcag) {
   EXPECT_NEAR(scene::contrastRatio({0, 0, 0}, {1, 1, 1}), 21.0, 1e-9);
   EXPECT_NEAR(scene::contrastRatio({0.5f, 0.2f, 0.9f}, {0.5f, 0.2f, 0.9f}), 1.0, 1e-9);

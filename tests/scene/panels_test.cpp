@@ -101,16 +101,15 @@ TEST(WrapLines, BreaksOnlyBetweenWordsSoNumbersStayWhole) {
     std::string joined;
     for (const std::string& line : lines) {
       joined += (joined.empty() ? "" : " ") + line;
-      // A line is wider only when it is a single word, or an "=" with its sides.
+      // A line is wider only when it is a single word, or one with the "=" after it.
       if (measure(line) > width) {
         std::string unglued = line;
-        for (std::size_t at; (at = unglued.find(" = ")) != std::string::npos;)
-          unglued.replace(at, 3, "=");
+        for (std::size_t at; (at = unglued.find(" =")) != std::string::npos;)
+          unglued.replace(at, 2, "=");
         EXPECT_EQ(unglued.find(' '), std::string::npos) << line;
       }
-      EXPECT_NE(line.back(), '.') << width;  // never "0." / "000"
-      EXPECT_NE(line.back(), '=') << width;  // never "σ2 =" / "0.000175"
-      EXPECT_NE(line.front(), '=') << width;
+      EXPECT_NE(line.back(), '.') << width;   // never "0." / "000"
+      EXPECT_NE(line.front(), '=') << width;  // never "σ2" / "= 0.000175"
     }
     EXPECT_EQ(joined, text) << width;
   }
@@ -119,6 +118,8 @@ TEST(WrapLines, BreaksOnlyBetweenWordsSoNumbersStayWhole) {
     EXPECT_NE(line.rfind("°", 0), 0u) << line;
   }
   EXPECT_EQ(ui::wrapLines("one\ntwo", 100.0f, measure), (std::vector<std::string>{"one", "two"}));
+  // Spaces in a row, and at the start and the end, part empty words (ASan saw one read).
+  EXPECT_EQ(ui::wrapLines("  at  φ ", 100.0f, measure), (std::vector<std::string>{"at  φ"}));
 }
 
 }  // namespace

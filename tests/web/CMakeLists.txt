@@ -17,7 +17,8 @@ foreach(browser chromium firefox)
     set(prefix web-${browser})
     set(out ${WEB_TEST_OUT}/${browser})
   endif()
-  foreach(group timing goldens input link corrupt files lessons singlefile touch dpr nowebgl)
+  foreach(group timing goldens input link corrupt files lessons singlefile touch dpr nowebgl
+              portrait)
     add_test(NAME ${prefix}.${group}
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.mjs
                      --site ${GIMBAL_WEB_SITE} --goldens ${PROJECT_SOURCE_DIR}/screenshots

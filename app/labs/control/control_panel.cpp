@@ -166,8 +166,9 @@ void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
 void drawControls(ControlState& s, Widgets& widgets) {
   wrapped("law");
   for (ControlLaw law : {ControlLaw::Plain, ControlLaw::SignEta}) {
-    ImGui::SameLine();
-    if (ImGui::RadioButton(law == ControlLaw::Plain ? "plain" : "sign(η_e)", s.law == law) &&
+    const char* name = law == ControlLaw::Plain ? "plain" : "sign(η_e)";
+    ui::sameLineIfFits(ui::radioButtonWidth(name));
+    if (ImGui::RadioButton(name, s.law == law) &&
         s.law != law) {
       s.law = law;
       widgets.changed = true;
@@ -183,7 +184,7 @@ void drawControls(ControlState& s, Widgets& widgets) {
   } else {
     widgets.number("K_d (·1)", "kd", s.kd[0], 0.01, 10.0, "%.2f", logarithmic);
   }
-  ImGui::SameLine();
+  ui::sameLineIfFits(ui::radioButtonWidth("per axis"));
   const bool wasPerAxis = s.kdPerAxis;
   widgets.checkbox("per axis", s.kdPerAxis);
   if (s.kdPerAxis && !wasPerAxis) s.kd.fill(s.kd[0]);  // per axis starts from the scalar

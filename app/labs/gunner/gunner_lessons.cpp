@@ -23,7 +23,7 @@ bool aimControls(GunnerLab& lab, AppState& state) {
   bool settings = false;
   const auto slider = [&](const char* label, double& v, double min, double max,
                           const char* format) {
-    ImGui::SetNextItemWidth(220 * uiUnit());
+    ImGui::SetNextItemWidth(ui::sliderWidth(label, 220 * uiUnit()));
     settings |= ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &min, &max, format,
                                     ImGuiSliderFlags_AlwaysClamp);
   };

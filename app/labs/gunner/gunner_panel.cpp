@@ -1,5 +1,6 @@
 #include "labs/gunner/gunner_panel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -67,7 +68,7 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
   char easeText[16];
   std::snprintf(easeText, sizeof easeText, "%.*f %%",
                 dof == 2 ? decimalsApart(100.0 * sigma[1], 0) : 0, 100.0 * ease);
-  ImGui::ProgressBar(ease, ImVec2(360 * uiUnit(), 0), easeText);
+  ImGui::ProgressBar(ease, ImVec2(std::min(360 * uiUnit(), ui::roomLeft()), 0), easeText);
   ImGui::PopStyleColor();
   if (dof < 2 && !(hidden & kDofReadout)) {
     wrapped(kBad, "lost: the direction across the azimuth plane;");

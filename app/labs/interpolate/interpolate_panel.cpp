@@ -37,23 +37,44 @@ std::vector<PlotSeries> shownSeries(const InterpolateModel& m,
   return series;
 }
 
-// One row of the table: the path's length, |ω| now, the largest over the mean, still to go.
-void pathRow(const InterpolateModel& m, Interpolation method) {
+// The table's header after the paths' names, and where it starts.
+constexpr const char* kPathHeader = " length     |ω| now   max/mean  to go";
+constexpr float kPathColumn = 90.0f;
+
+// One path of the table: the path's length, |ω| now, the largest over the mean, still to go;
+// in columns, or `stacked` as named terms that wrap where the columns would not fit.
+void pathRow(const InterpolateModel& m, Interpolation method, bool stacked) {
   const PathSeries& p = m.run->path(method);
   const std::optional<double> now = angularSpeed(method, m.run->ends(), m.s);
-  wrapped(panelColor(method), "%-6s", methodName(method));
-  ImGui::SameLine(90 * uiUnit());
   // Where nlerp is undefined (through the zero quaternion) its numbers are "undef", and the
   // line below the table says why.
-  char length[32] = "  undef ", speed[32] = "  undef   ", ratio[32] = "  undef";
+  char length[32] = "  undef ", speed[32] = "  undef   ", ratio[32] = "  undef", toGo[32];
   if (p.lengthDeg) std::snprintf(length, sizeof length, "%7.1f°", *p.lengthDeg);
   if (now) std::snprintf(speed, sizeof speed, "%7.1f°/s", rad2deg(*now) / m.state.duration);
   if (p.lengthDeg) {
     std::snprintf(ratio, sizeof ratio, "%6.3f",
                   p.meanSpeedDeg > 0.0 ? p.maxSpeedDeg / p.meanSpeedDeg : 1.0);
   }
-  wrapped("%s  %s  %s  %6.1f°", length, speed, ratio,
-          rad2deg(angleBetween(m.at(method), fromEuler(m.run->ends().sequence, m.run->ends().to))));
+  std::snprintf(
+      toGo, sizeof toGo, "%6.1f°",
+      rad2deg(angleBetween(m.at(method), fromEuler(m.run->ends().sequence, m.run->ends().to))));
+  if (stacked) {
+    const ImVec4 white = ImGui::GetStyleColorVec4(ImGuiCol_Text);
+    const auto named = [](const char* name, const char* value) {
+      std::string v = value;
+      v.erase(0, v.find_first_not_of(' '));
+      return std::string(name) + " " + v;
+    };
+    ui::terms({{methodName(method), panelColor(method)},
+               {named("length", length), white},
+               {named("|ω| now", speed), white},
+               {named("max/mean", ratio), white},
+               {named("to go", toGo), white}});
+    return;
+  }
+  wrapped(panelColor(method), "%-6s", methodName(method));
+  ImGui::SameLine(kPathColumn * uiUnit());
+  wrapped("%s  %s  %s  %s", length, speed, ratio, toGo);
 }
 
 void shortWayLine(const InterpolateModel& m, Readouts hidden) {
@@ -88,10 +109,14 @@ void drawReadout(const InterpolateModel& m, const PanelStyle&, Readouts hidden) 
   if (hidden & kTurns) {
     hiddenUntilRevealed("how far each path turns");
   } else {
-    wrapped(kDim, "path");
-    ImGui::SameLine(90 * uiUnit());
-    wrapped(kDim, " length     |ω| now   max/mean  to go");
-    for (Interpolation method : kInterpolations) pathRow(m, method);
+    const bool stacked =
+        ui::roomLeft() < kPathColumn * uiUnit() + ImGui::CalcTextSize(kPathHeader).x;
+    if (!stacked) {
+      wrapped(kDim, "path");
+      ImGui::SameLine(kPathColumn * uiUnit());
+      wrapped(kDim, "%s", kPathHeader);
+    }
+    for (Interpolation method : kInterpolations) pathRow(m, method, stacked);
     if (shows(m.state.show, Interpolation::Nlerp) && !m.run->path(Interpolation::Nlerp).lengthDeg) {
       wrapped(kBad, "nlerp is undefined at s = 0.5: its straight line passes");
       wrapped(kBad, "through the zero quaternion (q_B = −q_A)");

@@ -92,7 +92,7 @@ Eigen::Vector3f methodColor(Interpolation method) {
     case Interpolation::Slerp:
       return {0.35f, 0.85f, 1.00f};
     case Interpolation::Nlerp:
-      return {0.85f, 0.55f, 1.00f};
+      return {0.60f, 0.30f, 1.00f};  // darker than slerp's cyan, for red–green deficiencies
   }
   return {1, 1, 1};
 }

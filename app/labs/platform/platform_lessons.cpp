@@ -35,7 +35,7 @@ double fourRateDeg(const PlatformSample& s, int i) {
 }
 
 bool limitSlider(PlatformState& s) {
-  ImGui::SetNextItemWidth(300 * uiUnit());
+  ImGui::SetNextItemWidth(ui::sliderWidth("limit °/s", 300 * uiUnit()));
   const double min = kMinServoLimit, max = kMaxServoLimit;
   return ImGui::SliderScalar("limit °/s", ImGuiDataType_Double, &s.servoLimitDegPerS, &min, &max,
                              "%.0f", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);

@@ -177,7 +177,7 @@ void drawReadout(const PlatformModel& m, const PanelStyle&, Readouts hidden) {
 }
 
 void drawControls(PlatformState& s, Widgets& widgets) {
-  ImGui::SetNextItemWidth(160 * uiUnit());
+  ImGui::SetNextItemWidth(ui::sliderWidth("path", 160 * uiUnit()));
   if (ImGui::BeginCombo("path", pathName(s.path))) {
     for (PlatformPath path : {PlatformPath::PitchOver, PlatformPath::BarrelRoll,
                               PlatformPath::Tumble, PlatformPath::Rates}) {

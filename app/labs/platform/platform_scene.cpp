@@ -102,7 +102,7 @@ Eigen::Vector3f roleColor(GimbalRole role) {
     case GimbalRole::OuterRoll:
       return {1.00f, 0.45f, 0.30f};
     case GimbalRole::Pitch:
-      return {0.40f, 0.90f, 0.40f};
+      return {0.10f, 0.90f, 0.60f};  // bluish, apart from the inner roll's yellow for protanopes
     case GimbalRole::InnerRoll:
       return {1.00f, 0.85f, 0.20f};
     case GimbalRole::Azimuth:

@@ -8,6 +8,7 @@ namespace gimbal::labs::rates {
 
 inline const Eigen::Vector4f kRk4Color{0.30f, 0.95f, 1.00f, 1.0f};
 inline const Eigen::Vector4f kEulerColor{1.00f, 0.55f, 0.10f, 1.0f};
-inline const Eigen::Vector4f kAxisAngleColor{0.80f, 0.50f, 1.00f, 1.0f};
+// Violet darker than the cyan, so the two stay apart with a red–green deficiency.
+inline const Eigen::Vector4f kAxisAngleColor{0.60f, 0.30f, 1.00f, 1.0f};
 
 }  // namespace gimbal::labs::rates

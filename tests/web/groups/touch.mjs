@@ -20,7 +20,7 @@ const distance = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
 //    touchMove lists every finger down; the touchEnd none (it lifts them all).
 //  - Firefox: WebDriver BiDi's touch pointers, one per finger, through puppeteer's
 //    touchscreen: a gesture's step is one touchmove per finger.
-async function touchScreen(page, protocol) {
+export async function touchScreen(page, protocol) {
   if (protocol === "cdp") {
     const cdp = await page.createCDPSession();
     const send = (type, touchPoints) => sendInput(
@@ -49,7 +49,7 @@ async function touchScreen(page, protocol) {
 
 // Fingers put down at `from` ([[x, y], ...], CSS pixels; finger i has id i), moved in
 // STEPS steps to `to` and lifted there.
-async function gesture(page, screen, from, to) {
+export async function gesture(page, screen, from, to) {
   const at = (k) => from.map(([x, y], id) => ({id, x: x + (to[id][0] - x) * k,
                                                y: y + (to[id][1] - y) * k}));
   await screen.down(at(0));
