@@ -133,13 +133,15 @@ $(ASAN_DIR)/CMakeCache.txt:
 # "<unknown module>" (tests/sanitize/keep_modules.c). Instead the sanitized window renders
 # frames and a screenshot under Xvfb with those modules kept mapped.
 # The web tests do not run here either: they test the page Emscripten built, not this build.
+# A test that fails only because LeakSanitizer's own tracer crashed at exit (a known flake
+# of LSan's) runs once more (tests/sanitize/retry_tracer_crashes.py); nothing else does.
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 sanitize: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS)
-	cd $(ASAN_DIR) && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -LE "x11|web" \
-	  --output-junit ctest-junit.xml
+	cd $(ASAN_DIR) && $(SANITIZE_ENV) $(CURDIR)/tests/sanitize/retry_tracer_crashes.py \
+	  --output-on-failure -j$(JOBS) -LE "x11|web" --output-junit ctest-junit.xml
 	cc -shared -fPIC -o $(ASAN_DIR)/keep_modules.so tests/sanitize/keep_modules.c
 	cd $(ASAN_DIR) && rm -rf window-smoke && mkdir window-smoke && \
 	  $(SANITIZE_ENV) XDG_CONFIG_HOME=$$PWD/window-smoke xvfb-run -a -s "-screen 0 1280x720x24" \

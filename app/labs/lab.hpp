@@ -154,6 +154,10 @@ class Lab {
 
   // Its public vocabulary: what its panel, scene and plots show, by name, for lesson files.
   virtual std::vector<Readout> readouts() const = 0;
+  // What a screen reader says of a state (labs/spoken.hpp): clauses parted by "; " in the
+  // lessons' placeholder language ("elevation {elevation:.1f}°; ..."), each said unless a
+  // readout in it is concealed. Empty: nothing is said.
+  virtual const char* spokenSummary() const { return ""; }
   virtual std::vector<LessonActivity> lessonActivities() { return {}; }
 
   // The camera a scene of `state` is seen through: the state's own, or the automatic one.

@@ -57,6 +57,11 @@ EM_JS(void, js_publish_status, (const char* message), {
   gimbalLab.status = UTF8ToString(message);
 });
 
+EM_JS(void, js_announce, (const char* summary), {
+  gimbalLab.spoken = UTF8ToString(summary);
+  document.getElementById("spoken").textContent = gimbalLab.spoken;
+});
+
 EM_JS(void, js_frame_drawn, (), { gimbalLab.frames += 1; });
 // clang-format on
 
@@ -94,6 +99,8 @@ void pageMessage(const std::string& text) { js_page_message(text.c_str()); }
 void publishWidgetRects(const std::string& lines) { js_publish_widget_rects(lines.c_str()); }
 
 void publishStatus(const std::string& message) { js_publish_status(message.c_str()); }
+
+void announce(const std::string& summary) { js_announce(summary.c_str()); }
 
 void frameDrawn() { js_frame_drawn(); }
 

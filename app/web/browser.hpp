@@ -35,6 +35,9 @@ void pageMessage(const std::string& text);
 void publishWidgetRects(const std::string& lines);
 // The app's last message (shown in the scene for a few seconds), as gimbalLab.status.
 void publishStatus(const std::string& message);
+// The page's live region (#spoken, aria-live="polite") says `summary`, which a screen reader
+// then reads out; gimbalLab.spoken has it for the tests.
+void announce(const std::string& summary);
 // Called after each drawn frame: gimbalLab.frames counts them, so a test waits for drawing.
 void frameDrawn();
 

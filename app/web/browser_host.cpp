@@ -22,6 +22,8 @@ void BrowserHost::frameDrawn() { web::frameDrawn(); }
 
 void BrowserHost::publishStatus(const std::string& message) { web::publishStatus(message); }
 
+void BrowserHost::announce(const std::string& summary) { web::announce(summary); }
+
 void BrowserHost::startFailed(const std::string& message) { pageMessage(message); }
 
 int BrowserHost::run(window::WindowApp& app) {

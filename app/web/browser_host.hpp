@@ -20,6 +20,7 @@ class BrowserHost : public window::Host {
   bool publishWidgetRects(const std::string& lines) override;
   void frameDrawn() override;
   void publishStatus(const std::string& message) override;
+  void announce(const std::string& summary) override;
   void startFailed(const std::string& message) override;
 
   // Never returns: the browser calls the app's frames from then on.

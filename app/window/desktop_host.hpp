@@ -20,7 +20,9 @@ class DesktopHost : public Host {
   bool publishWidgetRects(const std::string& lines) override;
   void frameDrawn() override {}
   void publishStatus(const std::string&) override {}  // stdout has it
-  void startFailed(const std::string&) override {}    // stderr has it
+  // The desktop window has no bridge to a screen reader (GLFW and ImGui offer none).
+  void announce(const std::string&) override {}
+  void startFailed(const std::string&) override {}  // stderr has it
 
   int run(WindowApp& app) override;
 

@@ -38,6 +38,9 @@ class Host {
   virtual bool publishWidgetRects(const std::string& lines) = 0;  // false: try again
   virtual void frameDrawn() = 0;
   virtual void publishStatus(const std::string& message) = 0;
+  // For a screen reader: the scene's summary in words (labs::spokenSummary), each time it
+  // changes and the scene has come to rest.
+  virtual void announce(const std::string& summary) = 0;
   // The window or GL could not be set up (`message` is already on stderr).
   virtual void startFailed(const std::string& message) = 0;
 

@@ -15,6 +15,7 @@
 #include "frame/frame_composer.hpp"
 #include "labs/camera_presets.hpp"
 #include "labs/panels.hpp"
+#include "labs/spoken.hpp"
 #include "labs/state_file.hpp"
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
@@ -176,6 +177,7 @@ void WindowApp::drawFrame(std::optional<SceneQuality> forced) {
   overlay_->drawForeground();
   window_->swapBuffers();
   if (host_.publishesWidgetRects()) writeWidgetRects();
+  if (!sceneMoving()) announceSummary();
   host_.frameDrawn();
   // Frames follow until the motion has stopped and a still frame has been drawn.
   if (quality == SceneQuality::Moving) wake();
@@ -299,6 +301,18 @@ void WindowApp::saveLayoutOnExit() {
   } catch (const std::exception& e) {
     std::cerr << "gimbal-lab: could not save the layout: " << printable(e.what()) << '\n';
   }
+}
+
+void WindowApp::announceSummary() {
+  std::string summary;
+  try {
+    summary = labs::spokenSummary(lab(), state_);
+  } catch (const std::exception& e) {
+    summary = std::string("(the summary cannot be said: ") + e.what() + ")";
+  }
+  if (summary == announced_) return;
+  announced_ = summary;
+  host_.announce(summary);
 }
 
 void WindowApp::writeWidgetRects() {

@@ -90,6 +90,9 @@ class WindowApp {
   void stepAnimation(double dt);
   void saveLayoutOnExit();
   void writeWidgetRects();
+  // Hands the scene's summary to the host when it changed (a screen reader says it).
+  void announceSummary();
+  std::string announced_;
   // One turn of the frame loop, once the events have come in: steps a running lab, draws,
   // saves a requested screenshot.
   void tick();
@@ -165,7 +168,7 @@ class WindowApp {
   labs::FrameLayout frame_;
   bool sidebarRight_ = false;
   float sheetShare_ = labs::kDefaultSheetShare;  // portrait: the panels' sheet, dragged
-  std::optional<float> sheetShareAtPress_;        // while its handle is held
+  std::optional<float> sheetShareAtPress_;       // while its handle is held
   // The camera preset in use; none when the mouse has moved the camera freely.
   std::optional<labs::CameraView> cameraView_ = labs::CameraView::Auto;
 

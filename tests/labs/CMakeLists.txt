@@ -10,6 +10,7 @@ gimbal_gtest(labs_tests cpu
           control_lab_test.cpp lessons_test.cpp interpolate_lab_test.cpp platform_lab_test.cpp
           new_lab_test.cpp finite_numbers_test.cpp lesson_file_test.cpp gimbal_turns_test.cpp
           notes_on_screen_test.cpp gimbal_grab_test.cpp gun_grab_test.cpp
+          spoken_test.cpp
   LIBS gimbal_labs gimbal_throwaway_lab)
 target_compile_definitions(labs_tests PRIVATE
   THROWAWAY_LESSONS="${CMAKE_CURRENT_SOURCE_DIR}/throwaway/throwaway.toml"

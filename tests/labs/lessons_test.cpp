@@ -30,6 +30,7 @@
 #include "labs/rates/rates_lab.hpp"
 #include "labs/rates/rates_panel.hpp"
 #include "labs/rates/rates_state.hpp"
+#include "labs/spoken.hpp"
 #include "labs/state_file.hpp"
 #include "state/presets.hpp"
 
@@ -99,6 +100,7 @@ class LessonSteps : public test::BareImGui {
     for (const scene::Label& label : view->scene(lab.cameraFor(s, 16.0f / 9)).labels) {
       text += "\n[label] " + label.text;
     }
+    text += "\n[spoken] " + spokenSummary(lab, s);  // what the page's live region says
     return text;
   }
 

@@ -18,7 +18,7 @@ foreach(browser chromium firefox)
     set(out ${WEB_TEST_OUT}/${browser})
   endif()
   foreach(group timing goldens input link corrupt files lessons singlefile touch dpr nowebgl
-              portrait)
+              portrait speech)
     add_test(NAME ${prefix}.${group}
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.mjs
                      --site ${GIMBAL_WEB_SITE} --goldens ${PROJECT_SOURCE_DIR}/screenshots

@@ -21,13 +21,14 @@ import link from "./groups/link.mjs";
 import nowebgl from "./groups/nowebgl.mjs";
 import portrait from "./groups/portrait.mjs";
 import singlefile from "./groups/singlefile.mjs";
+import speech from "./groups/speech.mjs";
 import timing from "./groups/timing.mjs";
 import touch from "./groups/touch.mjs";
 import {startServer} from "./server.mjs";
 
 // timing first: its page is then the fresh browser's first, as a first visit would be.
 const GROUPS = {timing, goldens, input, link, corrupt, files, lessons, singlefile, touch, dpr,
-                nowebgl, portrait};
+                nowebgl, portrait, speech};
 // Lesson files a teacher would put beside the page, for the lessons group's #lessons= link.
 const TEST_LESSONS = path.join(path.dirname(new URL(import.meta.url).pathname), "../labs/lessons");
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +

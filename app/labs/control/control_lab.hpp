@@ -54,6 +54,10 @@ class ControlLab : public TimedLab<ControlState> {
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "{law} law, k = {k:.2f}, K_d = {kd:.2f}; V falls from {v_start:.3g} to {v_end:.3g} in "
+           "{duration:.0f} s; the body turns {turned_end:.1f}° in all";
+  }
   std::vector<LessonActivity> lessonActivities() override;
 
   // The whole run of `state`'s settings under `law`, from the cache.

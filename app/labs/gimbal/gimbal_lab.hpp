@@ -72,6 +72,9 @@ class GimbalLab : public Lab {
   bool hover(const AppState& state, const std::optional<Ray>& ray) override;
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "{sequence} with angles {angles:.1f}°; {lock_distance:.1f}° from gimbal lock";
+  }
   std::vector<LessonActivity> lessonActivities() override;
 
  private:

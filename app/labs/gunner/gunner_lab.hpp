@@ -57,6 +57,11 @@ class GunnerLab : public Lab {
   bool hover(const AppState& state, const std::optional<Ray>& ray) override;
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "elevation {elevation:.1f}°, azimuth {azimuth:.1f}°; {effective_dof:.0f} effective "
+           "degrees of freedom; a sideways aim needs the ring to turn {ring_rate_factor:.1f} times "
+           "as fast";
+  }
   std::vector<LessonActivity> lessonActivities() override;
 
   // Sets a pass up (it starts on Space), or takes it away while one is set up and not over.

@@ -55,6 +55,10 @@ class InterpolateLab : public TimedLab<InterpolateState> {
   }
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "the shortest turn from A to B is {shortest_turn:.1f}°; the Euler-angle path turns "
+           "{euler_length:.1f}°, slerp {slerp_length:.1f}° and nlerp {nlerp_length:.1f}°";
+  }
 
   // The run of `state`, kept while only the time shown or what is shown changes.
   std::shared_ptr<const InterpolationRun> runOf(const InterpolateState& state) const {

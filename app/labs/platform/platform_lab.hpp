@@ -53,6 +53,10 @@ class PlatformLab : public TimedLab<PlatformState> {
   const char* playDescription() const override { return "the run at wall-clock speed, to its end"; }
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "the vehicle turns at {vehicle_rate:.1f}°/s; the three-gimbal platform needs up to "
+           "{largest_three_rate:.0f}°/s, the four-gimbal one {largest_four_rate:.0f}°/s";
+  }
   std::vector<LessonActivity> lessonActivities() override;
 
   // The run of `state`, kept while only the time shown or the view changes.

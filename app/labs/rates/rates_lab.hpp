@@ -56,6 +56,11 @@ class RatesLab : public TimedLab<RatesState> {
   }
 
   std::vector<Readout> readouts() const override;
+  const char* spokenSummary() const override {
+    return "t = {time:.2f} s; the reference is {lock_distance:.2f}° from the lock; the Euler-angle "
+           "integration is off by {euler_error:.3g}°, the quaternion one by "
+           "{quaternion_error:.3g}°";
+  }
 
   // The run of `state`, from the cache when the settings are unchanged.
   std::shared_ptr<const RatesRun> runOf(const RatesState& state) const { return run_.of(state); }
