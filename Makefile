@@ -133,10 +133,13 @@ $(ASAN_DIR)/CMakeCache.txt:
 # "<unknown module>" (tests/sanitize/keep_modules.c). Instead the sanitized window renders
 # frames and a screenshot under Xvfb with those modules kept mapped.
 # The web tests do not run here either: they test the page Emscripten built, not this build.
-# A test that fails only because LeakSanitizer's own tracer crashed at exit (a known flake
-# of LSan's) runs once more (tests/sanitize/retry_tracer_crashes.py); nothing else does.
+# LeakSanitizer does not scan thread-local storage (use_tls=0): its tracer crashed reading
+# that of Mesa's threads at a snapshot's exit, every time for one output path (an LSan bug,
+# google/sanitizers#1353). Nothing of ours lives only there. A test that still fails only
+# because the tracer crashed runs once more (tests/sanitize/retry_tracer_crashes.py);
+# nothing else does.
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1 \
-  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0:use_tls=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 sanitize: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS)
