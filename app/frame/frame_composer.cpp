@@ -34,6 +34,7 @@ labs::FrameLayout composeFrame(AppState& state, const labs::Labs& labs, const Fr
     renderer.draw(scene, *drawn.framebuffer, layout.scene);
     overlay.drawLabels(scene, layout.scene, spec.highContrast);
   }
+  drawn.framebuffer->bindSingleSampled();
   overlay.endFrame(spec.holdForeground);
   return layout;
 }

@@ -53,6 +53,7 @@ void Framebuffer::release() {
 bool Framebuffer::resize(int width, int height, std::string& error) {
   if (width == width_ && height == height_ && msaaFbo_ != 0) return true;
   release();
+  resolved_ = false;
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (width < 1 || height < 1 || width > maxSize || height > maxSize) {
@@ -84,6 +85,15 @@ bool Framebuffer::resize(int width, int height, std::string& error) {
 void Framebuffer::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_);
   glViewport(0, 0, width_, height_);
+  resolved_ = false;
+}
+
+void Framebuffer::bindSingleSampled() const {
+  if (samples_ == 0) return;  // the target is single-sampled already: drawn on as it is
+  resolve();
+  glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+  glViewport(0, 0, width_, height_);
+  resolved_ = true;
 }
 
 void Framebuffer::clear() const {
@@ -100,7 +110,7 @@ void Framebuffer::resolve() const {
 }
 
 Image Framebuffer::read() const {
-  resolve();
+  if (!resolved_) resolve();
   Image image;
   image.width = width_;
   image.height = height_;
@@ -148,7 +158,7 @@ void Framebuffer::restoreSamples() const {
 }
 
 void Framebuffer::blitToScreen(int screenWidth, int screenHeight) const {
-  resolve();
+  if (!resolved_) resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, screenWidth, screenHeight, GL_COLOR_BUFFER_BIT,

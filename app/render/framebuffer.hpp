@@ -1,7 +1,8 @@
-// The framebuffer the app owns: a multisampled colour+depth target that the scene and the
-// overlay draw into, resolved into a single-sample one before read-back or blit. (With 0
-// samples the target is single-sampled and the resolve a copy.) Needs a
-// current GL context for its whole life.
+// The framebuffer the app owns: a multisampled colour+depth target that the scene draws
+// into, resolved into a single-sample one that the overlay (labels and panels, which
+// anti-alias themselves) then draws on, once a pixel, and that is read back or blitted.
+// (With 0 samples the target is single-sampled, the overlay draws on it too and the resolve
+// is a copy.) Needs a current GL context for its whole life.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +28,10 @@ class Framebuffer {
   bool resize(int width, int height, std::string& error);
   // Binds the multisampled target for drawing and sets the viewport to cover it.
   void bind() const;
+  // Resolves what was drawn into the multisampled target and binds the single-sampled one
+  // for what follows (the overlay); read() and blitToScreen() then take it as it is, until
+  // bind() again.
+  void bindSingleSampled() const;
   // Binds it and clears colour (to black) and depth.
   void clear() const;
   // Resolves the samples and reads the pixels back, top row first.
@@ -62,6 +67,7 @@ class Framebuffer {
 
   int samples_;
   int width_ = 0, height_ = 0;
+  mutable bool resolved_ = false;  // bindSingleSampled() since the last bind()
   unsigned msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
   unsigned savedFbo_ = 0, savedColor_ = 0, savedDepth_ = 0;  // saveSamples(), made on first use

@@ -43,6 +43,7 @@ Image HeadlessRenderer::render(const scene::Scene& scene, int width, int height,
         if (panels) (*panels)();
         renderer.draw(scene, target, viewport);
         overlay.drawLabels(scene, viewport, boxedLabels_);
+        target.bindSingleSampled();
         overlay.endFrame();
       },
       error);

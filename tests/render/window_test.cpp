@@ -58,6 +58,7 @@ TEST(WindowBackend, DrawsTheSamePixelsAsHeadless) {
     overlay->beginFrame(width, height);
     test::testPanels()();
     overlay->drawLabels(scene, {0, 0, width, height});
+    framebuffer.bindSingleSampled();  // as HeadlessRenderer: the overlay after the resolve
     overlay->endFrame();
     image = framebuffer.read();
     framebuffer.blitToScreen(width, height);
