@@ -131,7 +131,7 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   changed |= drawIndex(state);
   if (!active_) {
     ui::wrapped(ui::kDim, "Choose a step above, or start with this scene's first step.");
-    if (ImGui::Button("start (N)")) {
+    if (ui::button("start (N)")) {
       this->open(state);
       changed = true;
     }
@@ -139,7 +139,7 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   }
   if (ended_) {
     ui::wrapped(ui::kAnswer, "End of the lessons: that was the last step of %d.", stepCount());
-    if (ImGui::Button("< back (B)")) {
+    if (ui::button("< back (B)")) {
       previous(state);
       changed = true;
     }
@@ -150,9 +150,7 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
   // A teacher's chapter and title can be long: both wrap at the sidebar's edge.
   ui::wrapped(ui::kDim, "%s, step %d of %d", s.chapter.c_str(), step_ + 1, stepCount());
   if (style.bigFont) ImGui::PushFont(style.bigFont);
-  ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextUnformatted(s.title.c_str());
-  ImGui::PopTextWrapPos();
+  ui::wrapped("%s", s.title.c_str());
   if (style.bigFont) ImGui::PopFont();
   ui::wrapped(ui::kQuestion, "%s", prose(s.question.prose, state).c_str());
   const bool ownLab = entry.lab == &labs_.of(state.lab);
@@ -175,23 +173,23 @@ bool Lessons::draw(AppState& state, const ui::PanelStyle& style, bool& open) {
     } catch (const std::exception& e) {
       ui::wrapped(ui::kFail, "The answer cannot be shown: %s", e.what());
     }
-  } else if (ImGui::Button("reveal the answer (Enter)")) {
+  } else if (ui::button("reveal the answer (Enter)")) {
     reveal();
     changed = true;  // the readouts it hid show from this frame on
   }
   ImGui::Separator();
-  if (ImGui::Button("< back (B)")) {
+  if (ui::button("< back (B)")) {
     previous(state);
     changed = true;
   }
   ui::sameLineIfFits(ui::buttonWidth("set up again"));
-  if (ImGui::Button("set up again")) {
+  if (ui::button("set up again")) {
     go(step_, state);
     changed = true;
   }
   const char* forward = step_ + 1 < stepCount() ? "next (N) >" : "finish (N) >";
   ui::sameLineIfFits(ui::buttonWidth(forward));
-  if (ImGui::Button(forward)) {
+  if (ui::button(forward)) {
     next(state);
     changed = true;
   }

@@ -54,7 +54,7 @@ std::optional<float> sheetHandle(const FrameLayout& layout) {
 
 void button(PanelResult& result, const char* label, Command command, bool sameLine = true) {
   if (sameLine) ui::sameLineIfFits(ui::buttonWidth(label));
-  if (ImGui::Button(label)) result.commands.push_back(command);
+  if (ui::button(label)) result.commands.push_back(command);
 }
 
 // A collapsible section, open at first.
@@ -64,8 +64,8 @@ bool section(const char* title) {
 }
 
 void scenePicker(AppState& state, const Labs& labs, PanelResult& result) {
-  ImGui::SetNextItemWidth(ui::sliderWidth("scene", 260 * ui::uiUnit()));
-  if (ImGui::BeginCombo("scene", labs.of(state.lab).title())) {
+  if (ImGui::BeginCombo(ui::placeSlider("scene", 260 * ui::uiUnit()).label.c_str(),
+                        labs.of(state.lab).title())) {
     for (const auto& lab : labs.all()) {
       const bool shown = lab.get() == &labs.of(state.lab);
       if (ImGui::Selectable(lab->title(), shown) && !shown) {
@@ -161,7 +161,7 @@ PanelResult drawSidebar(const FrameLayout& layout, AppState& state, const Labs& 
       ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
       ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus;
-  if (ImGui::Begin("Gimbal Lab panels", nullptr, kFlags)) {
+  if (ImGui::Begin(kPanelsWindow, nullptr, kFlags)) {
     const Lab& lab = labs.of(state.lab);
     if (section(lab.title())) view.drawReadout({bigFont, options.highContrast});
     if (options.lessons && options.lessonsOpen && *options.lessonsOpen) {

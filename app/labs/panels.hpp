@@ -26,6 +26,8 @@ namespace gimbal::labs {
 // handle above it that drags it taller or shorter.
 inline constexpr float kDefaultSheetShare = 0.45f;
 inline constexpr float kMinSheetShare = 0.2f, kMaxSheetShare = 0.8f;
+// The ImGui window the sidebar (or the sheet) is, by name: the keyboard's focus goes to it.
+inline constexpr const char* kPanelsWindow = "Gimbal Lab panels";
 struct FrameLayout {
   scene::Viewport scene;   // the whole framebuffer when there is no sidebar
   bool sidebar = false;    // the panels are shown

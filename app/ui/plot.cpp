@@ -75,11 +75,15 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
     labelWidth = std::max(labelWidth, ImGui::CalcTextSize(label).x);
   }
   const float left = origin.x + labelWidth + 8 * u, right = origin.x + width - 8 * u;
-  // The legend: each series' entry (its colour's dash and its label) after the title or the
-  // entry before it if it fits before the frame's right edge, else on a new line.
+  // The title, over lines as wide as the frame; the legend: each series' entry (its colour's
+  // dash and its label) after the title or the entry before it if it fits before the frame's
+  // right edge, else on a new line.
+  const std::vector<std::string> titleLines = wrapLines(
+      options.title, right - left,
+      [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; });
   std::vector<ImVec2> legendAt;
-  float legendX = left + ImGui::CalcTextSize(options.title.c_str()).x + 16 * u;
-  int legendLines = 1;
+  float legendX = left + ImGui::CalcTextSize(titleLines.back().c_str()).x + 16 * u;
+  int legendLines = static_cast<int>(titleLines.size());
   for (const PlotSeries& s : series) {
     const float entry = 18 * u + ImGui::CalcTextSize(s.label.c_str()).x;
     if (legendX + entry > right && legendX > left) {
@@ -97,7 +101,10 @@ void plot(const PlotOptions& options, const std::vector<double>& x,
   const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
   const ImU32 dim = ImGui::GetColorU32(ImGuiCol_TextDisabled);
 
-  draw->AddText(ImVec2(left, origin.y), text, options.title.c_str());
+  for (std::size_t i = 0; i < titleLines.size(); ++i) {
+    draw->AddText(ImVec2(left, origin.y + static_cast<float>(i) * textHeight), text,
+                  titleLines[i].c_str());
+  }
   draw->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom),
                       ImGui::GetColorU32(ImGuiCol_FrameBg));
   if (x.size() < 2) return;

@@ -1,5 +1,7 @@
 #include "ui/widgets.hpp"
 
+#include <imgui_internal.h>  // FindRenderedTextEnd: a label's shown part
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,8 +16,19 @@ float uiUnit() { return ImGui::GetFontSize() / 20.0f; }
 
 void bigText(const PanelStyle& style, const ImVec4& color, const char* text) {
   if (style.bigFont) ImGui::PushFont(style.bigFont);
+  // Smaller where the panel is too narrow for it (a large font scale on a small screen).
+  const float fits = roomLeft() / ImGui::CalcTextSize(text).x;
+  if (fits < 1.0f) ImGui::SetWindowFontScale(fits);
   ImGui::TextColored(color, "%s", text);
+  if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
   if (style.bigFont) ImGui::PopFont();
+}
+
+float bigTextWidth(const PanelStyle& style, const char* text) {
+  if (style.bigFont) ImGui::PushFont(style.bigFont);
+  const float width = ImGui::CalcTextSize(text).x;
+  if (style.bigFont) ImGui::PopFont();
+  return width;
 }
 
 void lamp(const char* name, bool lit, const ImVec4& color) {
@@ -72,14 +85,26 @@ std::vector<std::string> wrapLines(std::string_view text, float width,
         piece = following;
         space = next;
       }
-      const std::string_view word = text.substr(at, space - at);
-      const std::string candidate =
-          line.empty() ? std::string(word) : line + " " + std::string(word);
-      if (!line.empty() && measure(candidate) > width) {
-        lines.push_back(line);
-        line = std::string(word);
-      } else {
-        line = candidate;
+      std::string_view word = text.substr(at, space - at);
+      std::string joint = line.empty() ? "" : " ";
+      // A word wider than the line (a product of factors) breaks after a "·" instead. (An
+      // empty word, between two spaces in a row, keeps its space.)
+      for (bool first = true; first || !word.empty(); first = false) {
+        std::size_t take = word.size();
+        if (measure(word) > width) {
+          const std::size_t dot = word.find("·");
+          if (dot != std::string_view::npos) take = dot + std::string_view("·").size();
+        }
+        const std::string_view part = word.substr(0, take);
+        const std::string candidate = line + joint + std::string(part);
+        if (!line.empty() && measure(candidate) > width) {
+          lines.push_back(line);
+          line = std::string(part);
+        } else {
+          line = candidate;
+        }
+        word.remove_prefix(take);
+        joint = "";
       }
       at = space + 1;
     }
@@ -109,6 +134,16 @@ void wrappedText(const ImVec4& color, const char* text) {
   ImGui::PopStyleColor();
 }
 
+// An ImGui label that shows `text` over lines no wider than `width`, its ID still `text`'s
+// whatever the lines (a header keeps its open state, a button its press).
+std::string brokenLabel(const char* text, float width) {
+  std::string label;
+  for (const std::string& line : wrapLines(text, width, textWidth)) {
+    label += (label.empty() ? "" : "\n") + line;
+  }
+  return label + "###" + text;
+}
+
 }  // namespace
 
 float roomLeft() { return visibleRight() - ImGui::GetCursorPosX(); }
@@ -118,20 +153,30 @@ bool collapsingHeader(const char* title, bool* open, ImGuiTreeNodeFlags flags) {
   // The arrow and the padding before the text, and the close button's room if it has one.
   const float inset = ImGui::GetFontSize() + 2 * style.FramePadding.x +
                       (open ? ImGui::GetFontSize() + style.FramePadding.x : 0.0f);
-  std::string label;
-  for (const std::string& line : wrapLines(title, roomLeft() - inset, textWidth)) {
-    label += (label.empty() ? "" : "\n") + line;
-  }
-  label += std::string("###") + title;
+  const std::string label = brokenLabel(title, roomLeft() - inset);
   return open ? ImGui::CollapsingHeader(label.c_str(), open, flags)
               : ImGui::CollapsingHeader(label.c_str(), flags);
 }
 
-float sliderWidth(const char* label, float preferred) {
+SliderPlace placeSlider(const char* label, float preferred) {
   const float labelWidth = ImGui::CalcTextSize(label, nullptr, true).x;
-  const float room =
+  const float beside =
       roomLeft() - (labelWidth > 0 ? ImGui::GetStyle().ItemInnerSpacing.x : 0.0f) - labelWidth;
-  return std::max(std::min(preferred, room), 80 * uiUnit());
+  SliderPlace place{label, std::min(preferred, beside)};
+  if (place.width < 80 * uiUnit() && labelWidth > 0) {
+    wrappedText(ImGui::GetStyleColorVec4(ImGuiCol_Text),
+                std::string(label, ImGui::FindRenderedTextEnd(label)).c_str());
+    place.label = std::string("###") + label;
+    place.width = std::min(preferred, roomLeft());
+  }
+  ImGui::SetNextItemWidth(place.width);
+  return place;
+}
+
+bool button(const char* label) {
+  const float padding = 2 * ImGui::GetStyle().FramePadding.x;
+  if (buttonWidth(label) <= roomLeft()) return ImGui::Button(label);
+  return ImGui::Button(brokenLabel(label, roomLeft() - padding).c_str());
 }
 
 float buttonWidth(const char* label) {
@@ -150,9 +195,12 @@ void sameLineIfFits(float width) {
 }
 
 void terms(const std::vector<Term>& row) {
-  for (std::size_t i = 0; i < row.size(); ++i) {
-    if (i > 0) sameLineIfFits(ImGui::CalcTextSize(row[i].text.c_str()).x);
-    wrappedText(row[i].color, row[i].text.c_str());
+  bool first = true;
+  for (const Term& term : row) {
+    if (term.text.empty()) continue;
+    if (!first) sameLineIfFits(ImGui::CalcTextSize(term.text.c_str()).x);
+    wrappedText(term.color, term.text.c_str());
+    first = false;
   }
 }
 
@@ -184,7 +232,8 @@ void wrapped(const char* format, ...) {
 void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
                  const std::function<ImVec4(Eigen::Index, Eigen::Index)>& color) {
   // Fewer decimals where the table would be wider than the panel (a big font in a narrow
-  // sidebar), down to one: its columns all as wide as the widest entry.
+  // sidebar), down to one, and then a smaller font: its columns all as wide as the widest
+  // entry.
   const auto tableWidth = [&](int d) {
     float widest = 0.0f;
     for (Eigen::Index i = 0; i < m.size(); ++i) {
@@ -195,9 +244,12 @@ void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
     return static_cast<float>(m.cols()) * (widest + 2 * ImGui::GetStyle().CellPadding.x + 1.0f);
   };
   while (decimals > 1 && tableWidth(decimals) > roomLeft()) --decimals;
+  const float fits = roomLeft() / tableWidth(decimals);
+  if (fits < 1.0f) ImGui::SetWindowFontScale(fits);
   if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
                          ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
                              ImGuiTableFlags_NoHostExtendX)) {
+    if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
     return;
   }
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
@@ -209,6 +261,7 @@ void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
     }
   }
   ImGui::EndTable();
+  if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
 }
 
 namespace {
@@ -283,10 +336,10 @@ void Widgets::angle(const char* label, const char* name, double& value, double m
 
 void Widgets::number(const char* label, const char* name, double& value, double min, double max,
                      const char* format, int flags) {
-  const float width = sliderWidth(label, 220 * uiUnit());
-  ImGui::SetNextItemWidth(width);
+  const SliderPlace place = placeSlider(label, 220 * uiUnit());
   const double before = value;
-  if (ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &min, &max, format, flags)) {
+  if (ImGui::SliderScalar(place.label.c_str(), ImGuiDataType_Double, &value, &min, &max, format,
+                          flags)) {
     // Ctrl+click entry reads "1e999" as infinity: no number.
     if (std::isfinite(value)) {
       changed = true;
@@ -294,21 +347,21 @@ void Widgets::number(const char* label, const char* name, double& value, double 
       value = before;
     }
   }
-  remember(name, width);
+  remember(name, place.width);
 }
 
 void Widgets::triple(const char* label, const char* name, double* values, double min, double max,
                      const char* format, int flags) {
-  const float width = sliderWidth(label, 220 * uiUnit());
-  ImGui::SetNextItemWidth(width);
+  const SliderPlace place = placeSlider(label, 220 * uiUnit());
   const std::array<double, 3> before = {values[0], values[1], values[2]};
-  if (ImGui::SliderScalarN(label, ImGuiDataType_Double, values, 3, &min, &max, format, flags)) {
+  if (ImGui::SliderScalarN(place.label.c_str(), ImGuiDataType_Double, values, 3, &min, &max, format,
+                           flags)) {
     changed = true;
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(values[i])) values[i] = before[static_cast<std::size_t>(i)];
     }
   }
-  remember(name, width);
+  remember(name, place.width);
 }
 
 void Widgets::snaps(const char* what, double& value, std::initializer_list<double> degrees) {
@@ -333,19 +386,21 @@ void Widgets::choices(const char* what, double& value,
   }
 }
 
-void Widgets::checkbox(const char* label, bool& value) {
-  if (radioButtonWidth(label) <= roomLeft()) {
-    if (ImGui::Checkbox(label, &value)) changed = true;
-    return;
-  }
+bool checkbox(const char* label, bool& value) {
+  if (radioButtonWidth(label) <= roomLeft()) return ImGui::Checkbox(label, &value);
   // Too long for the row: the box, and beside it the label wrapped in a column of its own.
   ImGui::PushID(label);
-  if (ImGui::Checkbox("##box", &value)) changed = true;
+  const bool clicked = ImGui::Checkbox("##box", &value);
   ImGui::PopID();
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::BeginGroup();
   wrapped("%s", label);
   ImGui::EndGroup();
+  return clicked;
+}
+
+void Widgets::checkbox(const char* label, bool& value) {
+  if (ui::checkbox(label, value)) changed = true;
 }
 
 }  // namespace gimbal::ui

@@ -36,7 +36,10 @@ struct PanelStyle {
 // The size unit of the panels: 1 at the 20 px body font, larger when the font is scaled.
 float uiUnit();
 
+// `text` in the big font, smaller where the panel is too narrow for it.
 void bigText(const PanelStyle& style, const ImVec4& color, const char* text);
+// How wide bigText() draws `text` where there is room.
+float bigTextWidth(const PanelStyle& style, const char* text);
 // A warning lamp: `name` on a box of `color` when lit, outlined and dim when dark.
 void lamp(const char* name, bool lit, const ImVec4& color);
 // printf-style text in `color`, wrapped at the panel's width between words only, so a
@@ -46,8 +49,8 @@ void wrapped(const ImVec4& color, const char* format, ...) IM_FMTARGS(2);
 void wrapped(const char* format, ...) IM_FMTARGS(1);
 // `text` broken into lines no wider than `width` as `measure` gives widths: at spaces and
 // newlines only, and never before an "=", after an opening bracket or before a unit that
-// starts with "°" (so "dγ/dt =" and "13.8 °/s" stay whole); a word wider than `width` keeps
-// a line of its own.
+// starts with "°" (so "dγ/dt =" and "13.8 °/s" stay whole); a word wider than `width` breaks
+// after a "·" (a product of factors) if it has one, else keeps a line of its own.
 std::vector<std::string> wrapLines(std::string_view text, float width,
                                    const std::function<float(std::string_view)>& measure);
 
@@ -60,14 +63,23 @@ void sameLineIfFits(float width);
 // ImGui's CollapsingHeader with `title` broken over lines that fit the panel (a taller
 // header), its open state kept by the title whatever the lines: a long title is not cut.
 bool collapsingHeader(const char* title, bool* open = nullptr, ImGuiTreeNodeFlags flags = 0);
-// A slider's width beside its `label`: `preferred`, or less so that both fit the panel (but
-// not under 80 units).
-float sliderWidth(const char* label, float preferred);
+// Where a slider (or a combo box) with `label` goes: beside the label, `preferred` wide or
+// less so that both fit the panel; where it would be under 80 units wide so, the label on
+// lines of its own above it. Sets the next item's width; gives the label to pass to ImGui.
+struct SliderPlace {
+  std::string label;
+  float width;
+};
+SliderPlace placeSlider(const char* label, float preferred);
+// ImGui's Button, its label broken over lines where it is wider than the panel.
+bool button(const char* label);
+// ImGui's Checkbox, its label wrapped beside the box where the row is too narrow for it.
+bool checkbox(const char* label, bool& value);
 // The widths of a button and a radio button with `label`, as ImGui lays them out.
 float buttonWidth(const char* label);
 float radioButtonWidth(const char* label);
 // A row of terms, each in its colour, wrapped between terms (and within a term at spaces,
-// as wrapped() does, when one alone is wider than the panel).
+// as wrapped() does, when one alone is wider than the panel); empty terms are left out.
 struct Term {
   std::string text;
   ImVec4 color;

@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,20 +24,13 @@ namespace {
 struct Size {
   int width, height;
 };
-// 1024×768 and 1280×720 projectors, a 1366×768 laptop, a 1920×1080 screen, and a tablet
-// held upright (768×1024 CSS pixels at 1×; the panels a sheet below the scene).
-const std::vector<Size> kSizes = {{1024, 768}, {1280, 720}, {1366, 768}, {1920, 1080}, {768, 1024}};
-
-// The font scales checked: 1, the window's default, unless LAYOUT_SCALES lists others
-// ("1.5,2"): at those, rows are still cut (the closing notes of issue 22 say which).
-std::vector<float> scales() {
-  const char* listed = std::getenv("LAYOUT_SCALES");
-  if (!listed) return {1.0f};
-  std::vector<float> out;
-  std::stringstream in(listed);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(std::stof(item));
-  return out;
-}
+// 1024×768 and 1280×720 projectors, a 1366×768 laptop, a 1920×1080 screen, a tablet held
+// upright (768×1024 CSS pixels at 1×) and a phone (390×844); upright, the panels are a
+// sheet below the scene.
+const std::vector<Size> kSizes = {{1024, 768},  {1280, 720}, {1366, 768},
+                                  {1920, 1080}, {768, 1024}, {390, 844}};
+// The font scales: the window's default, and the projector's larger ones (--scale).
+const std::vector<float> kScales = {1.0f, 1.5f, 2.0f};
 
 // How far the sidebar's widest row of `state` reaches past its edge, with the lessons'
 // section drawn by `lessons` when not null.
@@ -95,7 +86,7 @@ std::string where(const std::string& what, Size size, float scale, float overflo
 }
 
 TEST(Layout, NoPresetsRowIsWiderThanTheSidebar) {
-  for (const float scale : scales()) {
+  for (const float scale : kScales) {
     const auto renderer = rendererAt(scale);
     ASSERT_NE(renderer, nullptr);
     for (const std::string& preset : presetNames()) {
@@ -110,7 +101,7 @@ TEST(Layout, NoPresetsRowIsWiderThanTheSidebar) {
 }
 
 TEST(Layout, NoLessonStepsRowIsWiderThanTheSidebarAskedOrAnswered) {
-  for (const float scale : scales()) {
+  for (const float scale : kScales) {
     const auto renderer = rendererAt(scale);
     ASSERT_NE(renderer, nullptr);
     Labs labs;

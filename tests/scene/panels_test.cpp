@@ -118,6 +118,10 @@ TEST(WrapLines, BreaksOnlyBetweenWordsSoNumbersStayWhole) {
     EXPECT_NE(line.rfind("°", 0), 0u) << line;
   }
   EXPECT_EQ(ui::wrapLines("one\ntwo", 100.0f, measure), (std::vector<std::string>{"one", "two"}));
+  // A product wider than the line breaks after a factor's "·", and only there.
+  const std::string product = "R = Rz(40.0°)·Ry(60.0°)·Rx(30.0°)";
+  const std::vector<std::string> factors = ui::wrapLines(product, 15.0f, measure);
+  EXPECT_EQ(factors, (std::vector<std::string>{"R =", "Rz(40.0°)·", "Ry(60.0°)·", "Rx(30.0°)"}));
   // Spaces in a row, and at the start and the end, part empty words (ASan saw one read).
   EXPECT_EQ(ui::wrapLines("  at  φ ", 100.0f, measure), (std::vector<std::string>{"at  φ"}));
 }

@@ -39,8 +39,8 @@ double steepestFall(const ControlRun& run) {
 bool dampingSlider(ControlState& s) {
   double kd = s.kd[0];
   const double min = 0.05, max = 5.0;
-  ImGui::SetNextItemWidth(ui::sliderWidth("K_d", 300 * uiUnit()));
-  if (!ImGui::SliderScalar("K_d", ImGuiDataType_Double, &kd, &min, &max, "%.2f",
+  if (!ImGui::SliderScalar(ui::placeSlider("K_d", 300 * uiUnit()).label.c_str(),
+                           ImGuiDataType_Double, &kd, &min, &max, "%.2f",
                            ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic)) {
     return false;
   }

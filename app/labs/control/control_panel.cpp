@@ -153,11 +153,14 @@ void drawReadout(const ControlModel& m, const PanelStyle&, Readouts hidden) {
   if (hidden & kWholeTurn) {
     hiddenUntilRevealed("how far the run turns by its end");
   } else {
-    wrapped("turned by the end of the run: %.1f°", run.turnedDeg.back());
-  }
-  if (m.other && !(hidden & kWholeTurn)) {
-    ImGui::SameLine();
-    wrapped(kOrange, "%s: %.1f°", lawName(m.other->law), m.other->turnedDeg.back());
+    char turned[48], other[48] = "";
+    std::snprintf(turned, sizeof turned, "turned by the end of the run: %.1f°",
+                  run.turnedDeg.back());
+    if (m.other) {
+      std::snprintf(other, sizeof other, "%s: %.1f°", lawName(m.other->law),
+                    m.other->turnedDeg.back());
+    }
+    ui::terms({{turned, ImGui::GetStyleColorVec4(ImGuiCol_Text)}, {other, kOrange}});
   }
   ImGui::Separator();
   drawPlots(m, hidden);
@@ -168,8 +171,7 @@ void drawControls(ControlState& s, Widgets& widgets) {
   for (ControlLaw law : {ControlLaw::Plain, ControlLaw::SignEta}) {
     const char* name = law == ControlLaw::Plain ? "plain" : "sign(η_e)";
     ui::sameLineIfFits(ui::radioButtonWidth(name));
-    if (ImGui::RadioButton(name, s.law == law) &&
-        s.law != law) {
+    if (ImGui::RadioButton(name, s.law == law) && s.law != law) {
       s.law = law;
       widgets.changed = true;
     }
@@ -204,7 +206,7 @@ void drawControls(ControlState& s, Widgets& widgets) {
   s.time = std::min(s.time, s.duration);
   widgets.number("t", "time", s.time, 0.0, s.duration, "%.2f s");
   ui::sameLineIfFits(ui::buttonWidth("t = 0"));
-  if (ImGui::Button("t = 0")) {
+  if (ui::button("t = 0")) {
     s.time = 0.0;
     widgets.changed = true;
   }

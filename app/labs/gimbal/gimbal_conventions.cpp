@@ -23,7 +23,7 @@ void toolEntry(const ToolExpression& t) {
   ImGui::PushID(t.tool.c_str());
   wrapped(kDim, "%s", t.tool.c_str());
   if (t.expressible()) {
-    ui::sameLineIfFits(ImGui::CalcTextSize("copy").x + 2 * ImGui::GetStyle().FramePadding.x);
+    ui::sameLineIfFits(ui::buttonWidth("copy"));  // a small button is as wide as a button
     if (ImGui::SmallButton("copy")) ImGui::SetClipboardText(t.code.c_str());
     // wrapped(): at the panel's visible edge (a wide quaternion row scrolls the section
     // sideways) and never inside a number.

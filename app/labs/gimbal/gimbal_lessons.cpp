@@ -26,8 +26,8 @@ using namespace gimbal::ui;
 bool pairSlider(const char* label, GimbalState& s, double& last, double gammaSign) {
   double value = last;
   const double min = -90.0, max = 90.0;
-  ImGui::SetNextItemWidth(ui::sliderWidth(label, 260 * uiUnit()));
-  if (!ImGui::SliderScalar(label, ImGuiDataType_Double, &value, &min, &max, "%+.1f°")) {
+  if (!ImGui::SliderScalar(ui::placeSlider(label, 260 * uiUnit()).label.c_str(),
+                           ImGuiDataType_Double, &value, &min, &max, "%+.1f°")) {
     return false;
   }
   s.alphaDeg += value - last;

@@ -23,8 +23,8 @@ bool aimControls(GunnerLab& lab, AppState& state) {
   bool settings = false;
   const auto slider = [&](const char* label, double& v, double min, double max,
                           const char* format) {
-    ImGui::SetNextItemWidth(ui::sliderWidth(label, 220 * uiUnit()));
-    settings |= ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &min, &max, format,
+    settings |= ImGui::SliderScalar(ui::placeSlider(label, 220 * uiUnit()).label.c_str(),
+                                    ImGuiDataType_Double, &v, &min, &max, format,
                                     ImGuiSliderFlags_AlwaysClamp);
   };
   slider("ring rate limit", x.settings.ringRateLimitDegPerS, 10.0, 360.0, "%.0f°/s");
@@ -35,7 +35,7 @@ bool aimControls(GunnerLab& lab, AppState& state) {
   const char* play = x.running() ? "pause (Space)"
                      : x.ready() ? "start pass (Space)"
                                  : "new pass (T)";
-  if (ImGui::Button(play)) {
+  if (ui::button(play)) {
     if (x.ready()) {
       lab.setPlaying(state, !x.running());
     } else {
@@ -44,7 +44,7 @@ bool aimControls(GunnerLab& lab, AppState& state) {
     changed = true;
   }
   ui::sameLineIfFits(ui::radioButtonWidth("auto-gunner (A)"));
-  changed |= ImGui::Checkbox("auto-gunner (A)", &lab.autoGunner);
+  changed |= ui::checkbox("auto-gunner (A)", lab.autoGunner);
 
   if (!x.set()) return changed;
   const double required = x.requiredAzimuthRate(x.time());

@@ -33,15 +33,10 @@ void drawReadout(const GunnerState& state, const GunnerMount& mount, const Panel
     hiddenUntilRevealed("the effective DOF and the singular values");
   } else {
     wrapped("Effective DOF");
-    ImGui::SameLine();
     const bool nearlyOne = dof == 2 && sigma[1] < kNearlyOneDof;
-    bigText(style,
-            dof < 2     ? kBad
-            : nearlyOne ? kWarn
-                        : kGood,
-            nearlyOne  ? "2 (nearly 1)"
-            : dof == 2 ? "2"
-                       : "1");
+    const char* shown = nearlyOne ? "2 (nearly 1)" : dof == 2 ? "2" : "1";
+    ui::sameLineIfFits(ui::bigTextWidth(style, shown));
+    bigText(style, dof < 2 ? kBad : nearlyOne ? kWarn : kGood, shown);
     if (!numbersHidden) {
       wrapped("singular values of J:  σ1 = %.3f   σ2 = %.*f", sigma[0], cosDecimals(mount),
               sigma[1]);

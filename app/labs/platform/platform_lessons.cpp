@@ -35,10 +35,10 @@ double fourRateDeg(const PlatformSample& s, int i) {
 }
 
 bool limitSlider(PlatformState& s) {
-  ImGui::SetNextItemWidth(ui::sliderWidth("limit °/s", 300 * uiUnit()));
   const double min = kMinServoLimit, max = kMaxServoLimit;
-  return ImGui::SliderScalar("limit °/s", ImGuiDataType_Double, &s.servoLimitDegPerS, &min, &max,
-                             "%.0f", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+  return ImGui::SliderScalar(ui::placeSlider("limit °/s", 300 * uiUnit()).label.c_str(),
+                             ImGuiDataType_Double, &s.servoLimitDegPerS, &min, &max, "%.0f",
+                             ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "labs/platform/platform_scene.hpp"
@@ -62,20 +63,26 @@ constexpr float kFourColumn = 218.0f;
 constexpr float kCellWidth = 215.0f;
 
 // One cell of the gimbal table at (x, y) in the window: a name, an angle and its signed rate
-// ("none" where none exists: the outer and inner of the three at lock).
+// ("none" where none exists: the outer and inner of the three at lock). Where the panel is
+// narrower than a table (a large font scale), the three as a row that wraps, not columns.
 void cell(float x, float y, const char* name, double degrees, std::optional<double> rate,
           const ImVec4& color) {
   const float u = uiUnit();
+  char angle[24], speed[24] = " none";
+  std::snprintf(angle, sizeof angle, "%7.1f°", degrees);
+  if (rate) std::snprintf(speed, sizeof speed, "%+5.0f", printable(*rate, 0));
+  const ImVec4 speedColor = rate ? ImGui::GetStyleColorVec4(ImGuiCol_Text) : kPinned;
   ImGui::SetCursorPos(ImVec2(x * u, y));
+  if (ui::roomLeft() < kCellWidth * u) {
+    ui::terms(
+        {{name, color}, {angle, ImGui::GetStyleColorVec4(ImGuiCol_Text)}, {speed, speedColor}});
+    return;
+  }
   ImGui::TextColored(color, "%s", name);
   ImGui::SetCursorPos(ImVec2((x + 92) * u, y));
-  ImGui::Text("%7.1f°", degrees);
+  ImGui::TextUnformatted(angle);
   ImGui::SetCursorPos(ImVec2((x + 160) * u, y));
-  if (rate) {
-    ImGui::Text("%+5.0f", printable(*rate, 0));
-  } else {
-    ImGui::TextColored(kPinned, " none");
-  }
+  ImGui::TextColored(speedColor, "%s", speed);
 }
 
 void drawNow(const PlatformModel& m, Readouts hidden) {
@@ -91,9 +98,7 @@ void drawNow(const PlatformModel& m, Readouts hidden) {
   // The two tables side by side where they fit, else the four gimbals' below the three's.
   const float u = uiUnit();
   const bool beside = ui::roomLeft() >= (kFourColumn + kCellWidth) * u;
-  const auto header = [](const char* gimbals) {
-    ImGui::TextColored(kDim, "%s   angle  °/s", gimbals);
-  };
+  const auto header = [](const char* gimbals) { wrapped(kDim, "%s   angle  °/s", gimbals); };
   header("3 gimbals");
   if (beside) {
     ImGui::SameLine(ImGui::GetCursorPosX() + kFourColumn * u);
@@ -113,7 +118,7 @@ void drawNow(const PlatformModel& m, Readouts hidden) {
   const auto fourRow = [&](std::size_t k, float y) {
     if (k == 2 && (hidden & kInnerRoll)) {
       ImGui::SetCursorPos(ImVec2(fourLeft * u, y));
-      ImGui::TextColored(kDim, "inner roll: reveal to see");
+      wrapped(kDim, "inner roll: reveal to see");
       return;
     }
     cell(fourLeft, y, kFourNames[k], run.fourDeg[k][i],
@@ -177,8 +182,7 @@ void drawReadout(const PlatformModel& m, const PanelStyle&, Readouts hidden) {
 }
 
 void drawControls(PlatformState& s, Widgets& widgets) {
-  ImGui::SetNextItemWidth(ui::sliderWidth("path", 160 * uiUnit()));
-  if (ImGui::BeginCombo("path", pathName(s.path))) {
+  if (ImGui::BeginCombo(ui::placeSlider("path", 160 * uiUnit()).label.c_str(), pathName(s.path))) {
     for (PlatformPath path : {PlatformPath::PitchOver, PlatformPath::BarrelRoll,
                               PlatformPath::Tumble, PlatformPath::Rates}) {
       if (ImGui::Selectable(pathName(path), s.path == path) && s.path != path) {
