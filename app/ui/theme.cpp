@@ -29,6 +29,8 @@ void applyTheme(bool highContrast, float sizeScale) {
     style.WindowBorderSize = 2.0f;
     style.FrameBorderSize = 1.0f;
   }
+  // The keyboard's focus (F2) in the questions' yellow, to be seen from the back row.
+  style.Colors[ImGuiCol_NavHighlight] = ImVec4(1.0f, 0.85f, 0.3f, 1.0f);
   style.ScaleAllSizes(sizeScale);
   ImGui::GetStyle() = style;
 }

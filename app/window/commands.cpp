@@ -25,6 +25,15 @@ void WindowApp::onKey(int key, int action, int mods) {
   const bool ctrl = mods & GLFW_MOD_CONTROL;
   const bool shift = mods & GLFW_MOD_SHIFT;
   const bool repeat = action == GLFW_REPEAT;
+  // With the panels by keyboard, ImGui's navigation has the keys (its callback follows this
+  // one), but for the Ctrl and function keys, which it does not use, and the two that end it.
+  const bool functionKey = key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25;
+  if (panelsByKeyboard_ && ((!ctrl && !functionKey) || key == GLFW_KEY_F2)) {
+    if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_F2) {
+      if (!repeat) perform(Command::KeyboardPanels);
+    }
+    return;
+  }
   if (!ctrl) {
     for (labs::LabKey& k : lab().keys()) {
       if (k.key == key && k.shift == shift) {
@@ -193,6 +202,13 @@ void WindowApp::perform(Command command, bool shift) {
     case Command::ToggleHighContrast:
       highContrast_ = !highContrast_;
       rebuildOverlay_ = true;
+      break;
+    case Command::KeyboardPanels:
+      panelsByKeyboard_ = !panelsByKeyboard_;
+      focusPanels_ = true;
+      status(panelsByKeyboard_ ? "panels by keyboard: ↑ ↓ move, Space presses, ← → move a "
+                                 "slider; F2 or Esc: the scene's keys again"
+                               : "the scene's keys again");
       break;
     case Command::FontLarger:
       changeFontScale(fontScale_ * 1.25f);

@@ -46,6 +46,7 @@ const std::vector<KeyBinding>& keyBindings() {
       {GLFW_KEY_KP_ENTER, false, "Enter", Command::Reveal, false},
       {GLFW_KEY_U, false, "U", Command::TogglePanels, false},
       {GLFW_KEY_H, false, "H", Command::ToggleHighContrast, false},
+      {GLFW_KEY_F2, false, "F2", Command::KeyboardPanels, false},
       {GLFW_KEY_EQUAL, true, "Ctrl+=", Command::FontLarger, false},
       {GLFW_KEY_KP_ADD, true, "Ctrl+=", Command::FontLarger, false},
       {GLFW_KEY_MINUS, true, "Ctrl+−", Command::FontSmaller, false},
@@ -158,6 +159,9 @@ std::string describe(Command command, const labs::Lab& lab) {
       return "hide / show the panels";
     case Command::ToggleHighContrast:
       return "high-contrast theme";
+    case Command::KeyboardPanels:
+      return "the panels by keyboard: ↑ ↓ move between controls, Space presses, ← → move a "
+             "slider, Enter types a value; F2 or Esc back to the scene's keys";
     case Command::FontLarger:
       return "larger font";
     case Command::FontSmaller:

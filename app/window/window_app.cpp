@@ -196,6 +196,16 @@ bool WindowApp::drawPanels(const labs::LabView& view) {
   panelOptions.lessons = [&](bool& open) { return lessons_.draw(state_, style, open); };
   panelOptions.recording = recordingProgress();
   panelOptions.recordingText = recordingText();
+  ImGuiIO& io = ImGui::GetIO();  // set each frame: a rebuilt overlay starts without it
+  if (panelsByKeyboard_) {
+    io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  } else {
+    io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
+  }
+  if (focusPanels_) {
+    ImGui::SetWindowFocus(panelsByKeyboard_ ? labs::kPanelsWindow : nullptr);
+    focusPanels_ = false;
+  }
   const labs::PanelResult result =
       labs::drawSidebar(frame_, state_, labs_, view, style.bigFont, panelOptions);
   for (ui::Command command : result.commands) perform(command);

@@ -151,6 +151,10 @@ class WindowApp {
 
   float fontScale_ = 1.0f;
   bool highContrast_ = false;
+  // F2: ImGui's keyboard navigation has the keys, not the scene (focusPanels_: the sidebar
+  // takes the focus, or gives it up, at the next frame).
+  bool panelsByKeyboard_ = false;
+  bool focusPanels_ = false;
   bool rebuildOverlay_ = false;
   bool showHelp_ = false;
   bool showLessons_ = false;

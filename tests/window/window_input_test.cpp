@@ -171,6 +171,40 @@ TEST_F(WindowX11Input, AKeyOfAnotherSceneSaysWhoseItIs) {
   quit(*app);
 }
 
+TEST_F(WindowX11Input, F2ReachesThePanelsControlsByKeyboardAndEscGivesTheKeysBack) {
+  test::writeText(path("state.json"), gunnerState(25));
+  auto app = launch({"--state", path("state.json"), "--width", "1280", "--height", "720"});
+  const auto saved = [&] {
+    const std::size_t before = app->out().size();
+    key("ctrl+s");  // Ctrl keys work with the panels by keyboard too
+    for (double t = 0; t < 5 && app->out().find("saved the state", before) == std::string::npos;
+         t += 0.05) {
+      sleepSeconds(0.05);
+    }
+    return labs::loadStateFile(path("state.json"), AppState{}).section<GunnerState>();
+  };
+  key("F2");
+  waitForLine(*app, "panels by keyboard");
+  // ↓ goes from control to control: the Controls header, the scene's list, the azimuth
+  // slider; the arrows no longer nudge the azimuth (1° each) on the way.
+  for (int i = 0; i < 3; ++i) key("Down");
+  EXPECT_EQ(saved().azimuthDeg, 135.0);
+  // Space takes the slider, → moves it by its keyboard step (a hundredth of its 360°),
+  // Space lets it go.
+  key("space");
+  key("Right");
+  key("space");
+  const double azimuth = saved().azimuthDeg;
+  EXPECT_NEAR(azimuth, 135.0 + 3.6, 1e-9);
+  EXPECT_EQ(saved().elevationDeg, 25.0);
+  // Esc: the arrows nudge the scene again, by a whole degree.
+  key("Escape");
+  waitForLine(*app, "the scene's keys again");
+  key("Right");
+  EXPECT_NEAR(saved().azimuthDeg, azimuth + 1.0, 1e-9);
+  quit(*app);
+}
+
 TEST_F(WindowX11Input, IdleWindowUsesAlmostNoCpu) {
   auto app = launch({"--preset", "gunner-25"});
   sleepSeconds(1.0);  // let the settling frames after start-up finish
