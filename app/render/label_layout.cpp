@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include "render/camera.hpp"
@@ -11,8 +12,10 @@ namespace gimbal::render {
 namespace {
 
 constexpr float kGap = 6.0f;     // between the anchor and the text
-constexpr float kMargin = 2.0f;  // kept between two labels
+constexpr float kMargin = 5.0f;  // kept between two labels (their boxes, 2 px wider, apart)
 constexpr int kNudges = 6;       // steps up and down tried on each side
+constexpr int kRings = 6;        // then rings farther out, a line height apart,
+constexpr int kRingSteps = 16;   // with places this many around each
 
 bool inside(const Eigen::Vector2f& topLeft, const Eigen::Vector2f& size, const scene::Viewport& v) {
   return topLeft.x() >= v.x && topLeft.y() >= v.y && topLeft.x() + size.x() <= v.x + v.width &&
@@ -49,7 +52,7 @@ std::vector<PlacedLabel> placeLabels(const scene::Scene& scene, const scene::Vie
           Eigen::Vector2f(anchor.x() - size.x() / 2, anchor.y() + kGap)};            // below
       const auto free = [&](const Eigen::Vector2f& at) {
         if (!inside(at, size, viewport)) return false;
-        const PlacedLabel candidate{i, at, size};
+        const PlacedLabel candidate{i, at, size, anchor};
         return std::none_of(placed.begin(), placed.end(),
                             [&](const PlacedLabel& p) { return overlap(candidate, p); });
       };
@@ -66,12 +69,23 @@ std::vector<PlacedLabel> placeLabels(const scene::Scene& scene, const scene::Vie
           if (spot) break;
         }
       }
-      if (!spot && optional) continue;
-      if (!spot) {  // crowded: beside the anchor, kept inside the viewport
-        spot = sides[0].cwiseMax(offset).cwiseMin(
-            offset + Eigen::Vector2f(viewport.width, viewport.height) - size);
+      // Crowded: out in rings around the anchor, a line height farther each time.
+      bool away = false;
+      for (int ring = 1; ring <= kRings && !spot; ++ring) {
+        const float reach = kGap + static_cast<float>(ring) * size.y();
+        for (int k = 0; k < kRingSteps && !spot; ++k) {
+          const float turn =
+              2.0f * static_cast<float>(EIGEN_PI) * static_cast<float>(k) / kRingSteps;
+          const Eigen::Vector2f centre =
+              anchor + Eigen::Vector2f(std::cos(turn) * (size.x() / 2 + reach),
+                                       std::sin(turn) * (size.y() / 2 + reach));
+          if (free(centre - size / 2)) {
+            spot = centre - size / 2;
+            away = true;
+          }
+        }
       }
-      placed.push_back({i, *spot, size});
+      if (spot) placed.push_back({i, *spot, size, anchor, away});
     }
   }
   return placed;

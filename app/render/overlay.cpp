@@ -124,32 +124,38 @@ void Overlay::beginFrame(int width, int height) {
   ImGui::NewFrame();
 }
 
-void Overlay::drawLabels(const scene::Scene& scene, const scene::Viewport& viewport, bool boxed) {
+std::vector<PlacedLabel> Overlay::drawLabels(const scene::Scene& scene,
+                                             const scene::Viewport& viewport, bool highContrast) {
   // Behind the panels, over the scene: a label never covers a control or a readout.
   ImDrawList* drawList = ImGui::GetBackgroundDrawList();
   drawList->PushClipRect(ImVec2(static_cast<float>(viewport.x), static_cast<float>(viewport.y)),
                          ImVec2(static_cast<float>(viewport.x + viewport.width),
                                 static_cast<float>(viewport.y + viewport.height)));
-  const ImU32 shadow = IM_COL32(0, 0, 0, 200);
   std::vector<Eigen::Vector2f> sizes;
   for (const scene::Label& label : scene.labels) {
     const ImVec2 size = ImGui::CalcTextSize(label.text.c_str());
     sizes.emplace_back(size.x, size.y);
   }
-  for (const PlacedLabel& p : placeLabels(scene, viewport, sizes)) {
+  const float opacity = highContrast ? 1.0f : scene::kLabelBoxOpacity;
+  const ImU32 box = toImColor(
+      Eigen::Vector4f(scene::kLabelBox.x(), scene::kLabelBox.y(), scene::kLabelBox.z(), opacity));
+  const std::vector<PlacedLabel> placed = placeLabels(scene, viewport, sizes);
+  for (const PlacedLabel& p : placed) {
     const scene::Label& label = scene.labels[p.index];
-    // With a dark shadow, to read on any colour.
-    const ImVec2 at(p.topLeft.x(), p.topLeft.y());
-    if (boxed) {
-      const Eigen::Vector4f box(scene::kLabelBox.x(), scene::kLabelBox.y(), scene::kLabelBox.z(),
-                                1.0f);
-      drawList->AddRectFilled(ImVec2(at.x - 2, at.y - 1),
-                              ImVec2(at.x + p.size.x() + 2, at.y + p.size.y() + 1), toImColor(box));
+    // Opaque, a ghost's label too: what a label says must read.
+    Eigen::Vector4f ink;
+    ink << scene::labelInk(label.color.head<3>(), highContrast), 1.0f;
+    const ImVec2 at(p.topLeft.x(), p.topLeft.y()), end(at.x + p.size.x(), at.y + p.size.y());
+    if (p.away) {  // a leader from the point to the nearest point of the box
+      const Eigen::Vector2f near = p.anchor.cwiseMax(p.topLeft).cwiseMin(p.topLeft + p.size);
+      drawList->AddLine(ImVec2(p.anchor.x(), p.anchor.y()), ImVec2(near.x(), near.y()),
+                        toImColor(ink), 1.5f);
     }
-    drawList->AddText(ImVec2(at.x + 1.5f, at.y + 1.5f), shadow, label.text.c_str());
-    drawList->AddText(at, toImColor(label.color), label.text.c_str());
+    drawList->AddRectFilled(ImVec2(at.x - 2, at.y - 1), ImVec2(end.x + 2, end.y + 1), box, 3.0f);
+    drawList->AddText(at, toImColor(ink), label.text.c_str());
   }
   drawList->PopClipRect();
+  return placed;
 }
 
 void Overlay::endFrame(bool holdForeground) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "render/label_layout.hpp"
 #include "scene/scene.hpp"
 
 struct GLFWwindow;
@@ -46,11 +47,13 @@ class Overlay {
   // Starts an ImGui frame for a width×height framebuffer (the window's own size in window
   // mode) and makes this overlay's ImGui context current for the panel code.
   void beginFrame(int width, int height);
-  // Draws each label at the pixel its world point projects to in `viewport` (the scene's
-  // part of the framebuffer), skipping those behind the camera, under the ImGui windows and
-  // clipped to the viewport. Call between beginFrame and endFrame.
-  // `boxed` (the high-contrast theme) draws each on a dark box.
-  void drawLabels(const scene::Scene& scene, const scene::Viewport& viewport, bool boxed = false);
+  // Draws each label beside the pixel its world point projects to in `viewport` (the
+  // scene's part of the framebuffer), where placeLabels() puts it, on its box
+  // (scene/high_contrast.hpp; opaque in the high-contrast theme) and under the ImGui
+  // windows, with a leader line to a label placed away from its point. Call between
+  // beginFrame and endFrame. Returns where the labels went.
+  std::vector<PlacedLabel> drawLabels(const scene::Scene& scene, const scene::Viewport& viewport,
+                                      bool highContrast = false);
   // Ends the frame and draws it into the bound framebuffer. With `holdForeground`, what
   // went on ImGui's foreground draw list is left out, for drawForeground() to draw into
   // another framebuffer (the screen, for notices a screenshot must not show).

@@ -43,6 +43,12 @@ void applyHighContrast(Scene& scene) {
   }
 }
 
+Eigen::Vector3f labelInk(const Eigen::Vector3f& color, bool highContrast) {
+  const float opacity = highContrast ? 1.0f : kLabelBoxOpacity;
+  const Eigen::Vector3f behind = opacity * kLabelBox + (1.0f - opacity) * Eigen::Vector3f::Ones();
+  return readable(color, behind, 4.5);
+}
+
 double contrastRatio(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
   const double la = relativeLuminance(a), lb = relativeLuminance(b);
   return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);

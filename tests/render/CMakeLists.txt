@@ -16,6 +16,10 @@ target_compile_definitions(labs_render_test PRIVATE
 # Every preset and lesson step at the classrooms' sizes and font scales: no row cut.
 gimbal_gtest(layout_test gl SOURCES layout_test.cpp LIBS gimbal_frame gimbal_render gimbal_labs)
 
+# Every preset's scene labels, drawn over the rendered scene: 4.5:1 or better.
+gimbal_gtest(label_contrast_test gl SOURCES label_contrast_test.cpp
+  LIBS gimbal_render gimbal_labs)
+
 # Not a test: costs of a 1280×720 frame and of PNG encoding, run by hand.
 if(GIMBAL_BENCHMARKS)
   add_executable(render_bench render_bench.cpp)
