@@ -75,7 +75,7 @@ Scene eulerGimbalScene(const GimbalModel& model, const Camera& camera, bool show
     Material finish = lacquer;
     if (n == highlighted) finish.emissive = 0.35f;  // lit: under the pointer or in the hand
     scene.meshes.push_back({lib.gimbalRings[ring][static_cast<std::size_t>(axis)],
-                            placement(place.orientation, kGimbalCenter), finish});
+                            placement(place.orientation, kGimbalCenter), finish, true});
     scene.meshes.push_back({lib.gimbalPins[ring][aligned ? 3 : static_cast<std::size_t>(axis)],
                             placement(place.frame * zTo(axis), kGimbalCenter), lacquer});
 

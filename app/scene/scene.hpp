@@ -38,6 +38,7 @@ struct MeshInstance {
   std::shared_ptr<const Mesh> mesh;
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // model → world
   Material material;
+  bool subject = false;  // part of what the lab is about, which its automatic camera frames
 };
 
 struct LineVertex {
@@ -52,6 +53,7 @@ struct LineBatch {
   float widthPx = 2.0f;
   bool depthTested = true;  // false: drawn on top of the meshes (axes, line of sight)
   std::string tag;          // what the batch shows ("line-of-sight", ...), for tests and tools
+  bool subject = false;     // part of what the lab is about (a path it traces), as a mesh's
 };
 
 // A text label anchored at a world point; the overlay draws it where it projects.

@@ -1,10 +1,12 @@
-// The classroom layout without GL: at the window sizes and font scales of a projector, every
-// preset's subject is inside the scene's viewport beside the sidebar, and its labels
-// neither overlap nor leave that viewport.
+// The classroom layout without GL: at the window sizes and font scales of a projector, a
+// laptop, a screen, a tablet and a phone, every preset's subject is inside the scene's
+// viewport beside the sidebar (or above the sheet) and fills it, and its labels neither
+// overlap nor leave that viewport.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <string>
 
 #include "bare_imgui.hpp"
 #include "labs/panels.hpp"
@@ -21,43 +23,76 @@ namespace {
 struct Size {
   int width, height;
 };
-const Size kSizes[] = {{1024, 768}, {1280, 720}, {1600, 900}, {1920, 1080}};
+// Projectors, a laptop and a screen, and upright a tablet and a phone (CSS pixels at 1×).
+const Size kSizes[] = {{1024, 768},  {1280, 720}, {1366, 768}, {1600, 900},
+                       {1920, 1080}, {768, 1024}, {390, 844}};
 
 class ClassroomLayout : public test::BareImGui {};
 
-TEST_F(ClassroomLayout, EveryPresetsSubjectIsInTheSceneViewportAndItsLabelsDoNotOverlap) {
+TEST_F(ClassroomLayout, EveryPresetsSubjectFillsTheSceneViewportAndItsLabelsDoNotOverlap) {
   ImGui::NewFrame();  // for CalcTextSize
   for (const std::string& preset : presetNames()) {
     const AppState state = labs::stateFromJson(presetJson(preset), AppState{});
     const Lab& lab = registry().of(state.lab);
     for (const Size& size : kSizes) {
-      for (const float unit : {1.0f, 2.0f}) {
+      for (const float unit : {1.0f, 1.5f, 2.0f}) {
         const FrameLayout layout = frameLayout(size.width, size.height, unit, true, false);
         const scene::Viewport& v = layout.scene;
-        // The sidebar and the scene share the width; neither covers the other.
-        EXPECT_EQ(v.x, static_cast<int>(layout.sidebarSize.x)) << preset;
-        EXPECT_EQ(v.x + v.width, size.width) << preset;
+        // The sidebar and the scene share the width, or upright the height; neither covers
+        // the other.
+        if (layout.sheet) {
+          EXPECT_EQ(v.y + v.height + layout.sheetHandle, layout.sidebarPosition.y) << preset;
+        } else {
+          EXPECT_EQ(v.x, static_cast<int>(layout.sidebarSize.x)) << preset;
+          EXPECT_EQ(v.x + v.width, size.width) << preset;
+        }
         const scene::Scene scene = lab.view(state)->scene(lab.cameraFor(state, v.aspect()));
         const std::string where = preset + " at " + std::to_string(size.width) + "x" +
                                   std::to_string(size.height) + ", unit " + std::to_string(unit);
+        // The subject is wholly in view and fills it: its box on the screen reaches across
+        // 45 % or more of the viewport's height or width, whichever its shape fills first.
+        Eigen::AlignedBox2f onScreen;
+        std::vector<Eigen::Vector3f> subject;
         for (const scene::MeshInstance& m : scene.meshes) {
+          if (!m.subject) continue;
           for (const scene::Vertex& vertex : m.mesh->vertices) {
-            const Eigen::Vector3f world = (m.model * vertex.position.homogeneous()).head<3>();
-            Eigen::Vector2f pixel;
-            ASSERT_TRUE(render::projectToPixel(scene.camera, world, v.width, v.height, pixel))
-                << where;
-            // A pixel of slack for the rounding of the last vertex on an edge.
-            ASSERT_TRUE(pixel.x() >= -1 && pixel.y() >= -1 && pixel.x() <= v.width + 1 &&
-                        pixel.y() <= v.height + 1)
-                << where << ": a vertex at " << pixel.transpose();
+            subject.push_back((m.model * vertex.position.homogeneous()).head<3>());
           }
         }
+        for (const scene::LineBatch& batch : scene.lines) {
+          if (!batch.subject) continue;
+          for (const scene::LineVertex& vertex : batch.vertices) subject.push_back(vertex.position);
+        }
+        for (const Eigen::Vector3f& world : subject) {
+          Eigen::Vector2f pixel;
+          ASSERT_TRUE(render::projectToPixel(scene.camera, world, v.width, v.height, pixel))
+              << where;
+          // A pixel of slack for the rounding of the last vertex on an edge.
+          ASSERT_TRUE(pixel.x() >= -1 && pixel.y() >= -1 && pixel.x() <= v.width + 1 &&
+                      pixel.y() <= v.height + 1)
+              << where << ": a point of the subject at " << pixel.transpose();
+          onScreen.extend(pixel);
+        }
+        ASSERT_FALSE(onScreen.isEmpty()) << where << ": no subject";
+        const float fills = std::max(onScreen.sizes().x() / static_cast<float>(v.width),
+                                     onScreen.sizes().y() / static_cast<float>(v.height));
+        EXPECT_GE(fills, 0.45f) << where;
         std::vector<Eigen::Vector2f> sizes;
         for (const scene::Label& label : scene.labels) {
           const ImVec2 text = ImGui::CalcTextSize(label.text.c_str());
           sizes.emplace_back(unit * text.x, unit * text.y);
         }
         const std::vector<render::PlacedLabel> placed = render::placeLabels(scene, v, sizes);
+        // At the window's own font scale on a landscape screen, every label that must show
+        // finds a place (only sky-grid values may be left out).
+        if (unit == 1.0f && !layout.sheet) {
+          for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+            const bool shown =
+                std::any_of(placed.begin(), placed.end(),
+                            [&](const render::PlacedLabel& p) { return p.index == i; });
+            EXPECT_TRUE(shown || scene.labels[i].optional) << where << ": " << scene.labels[i].text;
+          }
+        }
         for (std::size_t i = 0; i < placed.size(); ++i) {
           const Eigen::Vector2f end = placed[i].topLeft + placed[i].size;
           EXPECT_TRUE(placed[i].topLeft.x() >= v.x && placed[i].topLeft.y() >= v.y &&

@@ -36,6 +36,7 @@ Eigen::Matrix3f rotationOf(const EulerParams& q) { return q.toActive().cast<floa
 LineBatch path(const char* tag, const ControlRun& run, std::size_t last, const Vector3f& bodyPoint,
                const Vector4f& color) {
   LineBatch b = batch(tag, 2.5f, true);
+  b.subject = true;  // the turn the law makes
   const std::size_t stride = std::max<std::size_t>(1, (last + kPathSegments - 1) / kPathSegments);
   Vector3f from = rotationOf(run.sample(0).state.q) * bodyPoint;
   for (std::size_t i = 0; i < last;) {
@@ -99,8 +100,9 @@ double errorDegrees(const SimulationSample& sample) {
 }
 
 Camera autoCamera(float aspect) {
-  // From the front right, 30° up; the sphere holds the solar panels and the longest arrows.
-  return scene::frameSphere(Vector3f(0.0f, 0.0f, -0.3f), 4.2f, Vector3f(8.8f, -7.8f, 7.2f), aspect);
+  // From the front right, 30° up; the sphere holds the solar panels' paths (the subject,
+  // 2.8 m out) and the remaining turn's axis (3 m); the longest arrows may reach past it.
+  return scene::frameSphere(Vector3f(0.0f, 0.0f, -0.2f), 3.5f, Vector3f(8.8f, -7.8f, 7.2f), aspect);
 }
 
 Scene buildScene(const ControlModel& model, const Camera& camera, bool turnConcealed) {
@@ -114,7 +116,7 @@ Scene buildScene(const ControlModel& model, const Camera& camera, bool turnConce
   const Eigen::Matrix3f R = rotationOf(now.state.q);
 
   scene.meshes.push_back(
-      {lib.body, placement(now.state.q.toActive(), Vector3f::Zero()), scene::foilMaterial()});
+      {lib.body, placement(now.state.q.toActive(), Vector3f::Zero()), scene::foilMaterial(), true});
   scene.labels.push_back({R * (1.15f * scene::kNoseTip), "nose", kNoseColor});
   scene.lines.push_back(path(kTagNosePath, run, model.index, scene::kNoseTip, kNoseColor));
   scene.lines.push_back(path(kTagPanelPath, run, model.index, scene::kPanelTip, kPanelColor));

@@ -164,9 +164,9 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   metal.shininess = 48.0f;
   Material gunMetal = metal;
   if (aimLit) gunMetal.emissive = 0.45f;
-  scene.meshes.push_back({lib.biplane, placement(Eigen::Matrix3d::Identity(), pivot), paint});
-  scene.meshes.push_back({lib.mountRing, placement(ringFrame, pivot), metal});
-  scene.meshes.push_back({lib.gun, placement(gunFrame, pivot), gunMetal});
+  scene.meshes.push_back({lib.biplane, placement(Eigen::Matrix3d::Identity(), pivot), paint, true});
+  scene.meshes.push_back({lib.mountRing, placement(ringFrame, pivot), metal, true});
+  scene.meshes.push_back({lib.gun, placement(gunFrame, pivot), gunMetal, true});
 
   // Axes and the line of sight, on top of everything.
   LineBatch azimuthAxis = batch(kTagAzimuthAxis, 3.0f, false);
@@ -197,7 +197,7 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   // The aim point: a marker and a small circle in the sky's tangent plane there.
   Material glow;
   glow.emissive = 1.0f;
-  scene.meshes.push_back({lib.marker, placement(Eigen::Matrix3d::Identity(), aim), glow});
+  scene.meshes.push_back({lib.marker, placement(Eigen::Matrix3d::Identity(), aim), glow, true});
   const Vector3f tangentUp = gunUp.cast<float>(), tangentSide = side.cast<float>();
   LineBatch aimMark = batch(kTagAimMark, aimLit ? 4.0f : 2.0f, false);
   std::vector<Vector3f> circle;
@@ -242,7 +242,7 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
     Eigen::Matrix3d attitude;
     attitude << forward, target.azimuthAxis().cross(forward), target.azimuthAxis();
     const Vector3f where = pivot + kTargetDistance * target.lineOfSight().cast<float>();
-    scene.meshes.push_back({lib.enemy, placement(attitude, where), paint});
+    scene.meshes.push_back({lib.enemy, placement(attitude, where), paint, true});
     scene.labels.push_back(targetLabel(where, feedback));
   }
 

@@ -56,6 +56,7 @@ float trailWidth(Interpolation method) {
 LineBatch trail(const char* point, int bodyAxis, const InterpolateModel& m,
                 const PathSeries& path) {
   LineBatch b = batch(trailTag(point, path.method).c_str(), trailWidth(path.method), true);
+  b.subject = true;  // the paths are what the lab compares
   const Vector4f color = opaque(methodColor(path.method));
   const std::vector<double>& time = m.run->time();
   Vector3f from = onSphere(path.q.front(), bodyAxis);
@@ -100,7 +101,7 @@ Eigen::Vector3f methodColor(Interpolation method) {
 Camera autoCamera(float aspect) {
   // From the front left, 30° up, so the nose (x) turns toward the lower left; the sphere
   // holds the trails, the slerp axis and its label.
-  return scene::frameSphere(Vector3f::Zero(), kTrailRadius + 1.1f, Vector3f(8.8f, 7.8f, 7.2f),
+  return scene::frameSphere(Vector3f::Zero(), kTrailRadius + 0.8f, Vector3f(8.8f, 7.8f, 7.2f),
                             aspect);
 }
 
@@ -121,7 +122,7 @@ Scene buildScene(const InterpolateModel& m, const Camera& camera) {
     const bool livery = method == solid;
     scene.meshes.push_back({livery ? scene::spacecraftModels().body : ghostOf(method),
                             placement(q.toActive(), Vector3f::Zero()),
-                            livery ? scene::foilMaterial() : scene::ghostMaterial()});
+                            livery ? scene::foilMaterial() : scene::ghostMaterial(), true});
     // The labels stand one above the other when the bodies are close.
     scene.labels.push_back(
         {q.toActive().cast<float>() * (1.15f * scene::kNoseTip) + Vector3f(0, 0, labelLift),

@@ -112,9 +112,9 @@ Eigen::Vector3f roleColor(GimbalRole role) {
 }
 
 Camera autoCamera(float aspect) {
-  // From the front right, 25° up; the sphere holds the vehicle, whose solar panels' corners
-  // reach farthest, in any attitude.
-  const float reach = 1.02f * kVehicleScale * scene::kPanelTip.norm();
+  // From the front right, 25° up; the sphere holds the platform's rings and their axles in
+  // any attitude: the subject. The vehicle around them, a ghost, may reach past the frame.
+  const float reach = ringRadius(4) + 0.5f;
   return scene::frameSphere(Vector3f::Zero(), reach, Vector3f(7.0f, -8.5f, 5.0f), aspect);
 }
 
@@ -149,7 +149,7 @@ Scene buildScene(const PlatformModel& m, const Camera& camera) {
     const Ring& r = rings[i];
     const std::size_t position = four ? i + 1 : 2 * i + 1;
     scene.meshes.push_back({ringMesh(position, r.role),
-                            placement(r.frame * zTo(r.normal), Vector3f::Zero()), lacquer});
+                            placement(r.frame * zTo(r.normal), Vector3f::Zero()), lacquer, true});
     const float reach = ringRadius(position) + 0.3f;
     const bool aligned =
         locked && (four ? r.role == GimbalRole::Pitch : r.role == GimbalRole::OuterRoll);
