@@ -12,17 +12,16 @@ namespace {
 
 constexpr float kPiF = static_cast<float>(kPi);
 
+// The two solar panels differ (the +y one lighter in the livery, darker on a ghost), so that
+// a half turn about the nose shows: the craft is otherwise nearly symmetric about it.
 struct Palette {
-  Color foil, panel, boom, dish, tracker;
+  Color foil, panel, plusYPanel, boom, dish, tracker;
 };
 
-const Palette kLivery{{0.85f, 0.66f, 0.25f},
-                      {0.12f, 0.20f, 0.50f},
-                      {0.60f, 0.62f, 0.65f},
-                      {0.92f, 0.92f, 0.90f},
-                      {0.15f, 0.15f, 0.17f}};
+const Palette kLivery{{0.85f, 0.66f, 0.25f}, {0.12f, 0.20f, 0.50f}, {0.30f, 0.48f, 0.95f},
+                      {0.60f, 0.62f, 0.65f}, {0.92f, 0.92f, 0.90f}, {0.15f, 0.15f, 0.17f}};
 
-Palette flat(const Color& c) { return {c, c, c, c, c}; }
+Palette flat(const Color& c) { return {c, c, 0.45f * c, c, c, c}; }
 
 Eigen::Affine3f at(const Eigen::Vector3f& offset) {
   return Eigen::Affine3f(Eigen::Translation3f(offset));
@@ -52,7 +51,8 @@ Mesh buildSpacecraft(const Palette& p) {
   b.add(makeBox({1.2f, 1.0f, 1.0f}, p.foil));
   for (float side : {-1.0f, 1.0f}) {
     b.add(makeCylinder(0.04f, 0.4f, 12, p.boom), alongY({0, side * 0.5f, 0}, side));
-    b.add(makeBox({0.9f, 1.9f, 0.04f}, p.panel), at({0, side * 1.85f, 0}));
+    b.add(makeBox({0.9f, 1.9f, 0.04f}, side > 0 ? p.plusYPanel : p.panel),
+          at({0, side * 1.85f, 0}));
   }
   b.add(makeCylinder(0.06f, 0.3f, 16, p.boom), alongX({0.6f, 0, 0}));
   b.add(makeLoft({ringAt(0.85f, 0.1f, p.dish), ringAt(1.1f, 0.6f, p.dish)}));
