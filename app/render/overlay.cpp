@@ -9,6 +9,7 @@
 #include "render/camera.hpp"
 #include "render/gl.hpp"
 #include "render/label_layout.hpp"
+#include "scene/draw.hpp"
 #include "scene/high_contrast.hpp"
 
 namespace gimbal::render {
@@ -143,8 +144,7 @@ std::vector<PlacedLabel> Overlay::drawLabels(const scene::Scene& scene,
   for (const PlacedLabel& p : placed) {
     const scene::Label& label = scene.labels[p.index];
     // Opaque, a ghost's label too: what a label says must read.
-    Eigen::Vector4f ink;
-    ink << scene::labelInk(label.color.head<3>(), highContrast), 1.0f;
+    const Eigen::Vector4f ink = scene::opaque(scene::labelInk(label.color.head<3>(), highContrast));
     const ImVec2 at(p.topLeft.x(), p.topLeft.y()), end(at.x + p.size.x(), at.y + p.size.y());
     if (p.away) {  // a leader from the point to the nearest point of the box
       const Eigen::Vector2f near = p.anchor.cwiseMax(p.topLeft).cwiseMin(p.topLeft + p.size);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/draw.hpp"
+
 namespace gimbal::scene {
 
 namespace {
@@ -35,11 +37,11 @@ void applyHighContrast(Scene& scene) {
   for (LineBatch& batch : scene.lines) {
     batch.widthPx *= 1.5f;
     for (LineVertex& v : batch.vertices) {
-      v.color << readable(v.color.head<3>(), scene.environment.skyHorizon, 3.0), 1.0f;
+      v.color = opaque(readable(v.color.head<3>(), scene.environment.skyHorizon, 3.0));
     }
   }
   for (Label& label : scene.labels) {
-    label.color << readable(label.color.head<3>(), kLabelBox, 4.5), 1.0f;
+    label.color = opaque(readable(label.color.head<3>(), kLabelBox, 4.5));
   }
 }
 
