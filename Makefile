@@ -153,30 +153,14 @@ sanitize: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	  --screenshot window-smoke/window.png
 
 # The libFuzzer targets of tests/fuzz (linked with -fsanitize=fuzzer against the sanitized
-# libraries above), each run for FUZZ_SECONDS on its committed seed corpus (fuzz_labs reads
-# state files and starts from fuzz_state's, fuzz_lessons from the shipped lesson files) plus what earlier runs here found
-# ($(ASAN_DIR)/fuzz/corpus/, not committed). A crash, a failed invariant, a
-# leak or a timeout fails; the input that did it is written to $(ASAN_DIR)/fuzz/findings/.
+# libraries above), each run for FUZZ_SECONDS on its seed corpus, as many at a time as there
+# are cores (tests/fuzz/run_fuzzers.sh says which seeds each starts from, and where a
+# finding is written).
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := convert commands state labs lessons layout core
-FUZZ_OUT := $(ASAN_DIR)/fuzz
 fuzz: deps sanitize-deps $(ASAN_DIR)/CMakeCache.txt
 	cmake --build $(ASAN_DIR) -j$(JOBS) --target fuzzers
-	@mkdir -p $(FUZZ_OUT)/findings $(FUZZ_OUT)/logs
-	@for t in $(FUZZ_TARGETS); do \
-	  mkdir -p $(FUZZ_OUT)/corpus/$$t; \
-	  log=$(FUZZ_OUT)/logs/$$t.log; \
-	  seeds=tests/fuzz/corpus/$$t; if [ $$t = labs ]; then seeds=tests/fuzz/corpus/state; fi; \
-	  if [ $$t = lessons ]; then seeds=assets/lessons; fi; \
-	  if UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 $(ASAN_DIR)/tests/fuzz/fuzz_$$t \
-	      -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-	      -artifact_prefix=$(FUZZ_OUT)/findings/$$t- \
-	      $(FUZZ_OUT)/corpus/$$t $$seeds > $$log 2>&1; then \
-	    echo "make fuzz: fuzz_$$t: $$(grep -o 'number_of_executed_units: [0-9]*' $$log) in $(FUZZ_SECONDS) s, no finding"; \
-	  else \
-	    tail -n 40 $$log; echo "make fuzz: fuzz_$$t found something: $(FUZZ_OUT)/findings/, $$log"; exit 1; \
-	  fi; \
-	done
+	tests/fuzz/run_fuzzers.sh $(ASAN_DIR) $(FUZZ_SECONDS) $(JOBS) $(FUZZ_TARGETS)
 
 # The window when there is a display. Without one, the gunner presets rendered headlessly
 # through `snapshot`, so `make run` still shows something and succeeds.
