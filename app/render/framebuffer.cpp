@@ -1,5 +1,6 @@
 #include "render/framebuffer.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "render/gl.hpp"
@@ -27,13 +28,13 @@ GLenum createMultisampled(int width, int height, int samples, unsigned& fbo, uns
   return glCheckFramebufferStatus(GL_FRAMEBUFFER);
 }
 
-// Copies every sample of colour and depth between two framebuffers of equal size and
-// sample count: with nothing to scale or resolve, Mesa does it as a plain memory copy.
-void copySamples(unsigned from, unsigned to, int width, int height) {
+// Copies the samples of colour and depth in a rectangle between two framebuffers of equal
+// size and sample count: with nothing to scale or resolve, Mesa does it as a memory copy.
+void copySamples(unsigned from, unsigned to, int x, int y, int width, int height) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
   glDisable(GL_SCISSOR_TEST);  // the one fragment test a blit obeys
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
+  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height,
                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
@@ -79,6 +80,7 @@ bool Framebuffer::resize(int width, int height, std::string& error) {
   }
   width_ = width;
   height_ = height;
+  region_ = {0, 0, width, height};
   return true;
 }
 
@@ -96,17 +98,37 @@ void Framebuffer::bindSingleSampled() const {
   resolved_ = true;
 }
 
-void Framebuffer::clear() const {
+void Framebuffer::clear() const { clear({0, 0, width_, height_}); }
+
+void Framebuffer::clear(const scene::Viewport& region) const {
   bind();
-  glDisable(GL_SCISSOR_TEST);
+  const int x0 = std::clamp(region.x, 0, width_),
+            x1 = std::clamp(region.x + region.width, 0, width_);
+  const int top = std::clamp(region.y, 0, height_),
+            bottom = std::clamp(region.y + region.height, 0, height_);
+  // A single-sampled target is the one the overlay draws on too: all of it is cleared and
+  // copied, so that nothing of the frame before shows through the panels.
+  region_ = samples_ == 0 ? Rect{0, 0, width_, height_}
+                          : Rect{x0, height_ - bottom, x1 - x0, bottom - top};
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(region_.x, region_.y, region_.width, region_.height);
   glClearColor(0, 0, 0, 1);  // and depth to 1, the clear depth nothing here changes
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void Framebuffer::resolve() const {
+  const Rect& r = region_;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glDisable(GL_SCISSOR_TEST);  // the clear and the blit cover the whole rectangle
+  if (samples_ != 0 && (r.width != width_ || r.height != height_)) {
+    glClearColor(0, 0, 0, 1);  // beside the region: black, as a whole clear would leave it
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  // The same rectangle on both sides: OpenGL ES 3.0 (WebGL2) resolves no other.
+  glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
+                    r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 Image Framebuffer::read() const {
@@ -146,15 +168,18 @@ void Framebuffer::saveSamples(std::vector<std::uint32_t> tag) {
                                            savedDepth_) != GL_FRAMEBUFFER_COMPLETE) {
     releaseSaved();  // the formats made msaaFbo_ complete, so only lack of memory gets here
   } else {
-    copySamples(msaaFbo_, savedFbo_, width_, height_);
+    copySamples(msaaFbo_, savedFbo_, region_.x, region_.y, region_.width, region_.height);
+    savedRegion_ = region_;
     savedTag_ = std::move(tag);
   }
   bind();
 }
 
 void Framebuffer::restoreSamples() const {
-  copySamples(savedFbo_, msaaFbo_, width_, height_);
+  const Rect& r = savedRegion_;
+  copySamples(savedFbo_, msaaFbo_, r.x, r.y, r.width, r.height);
   bind();
+  region_ = savedRegion_;
 }
 
 void Framebuffer::blitToScreen(int screenWidth, int screenHeight) const {

@@ -2,13 +2,16 @@
 // into, resolved into a single-sample one that the overlay (labels and panels, which
 // anti-alias themselves) then draws on, once a pixel, and that is read back or blitted.
 // (With 0 samples the target is single-sampled, the overlay draws on it too and the resolve
-// is a copy.) Needs a current GL context for its whole life.
+// is a copy.) Only the scene's region of the multisampled target is ever cleared, resolved,
+// kept or restored: the samples beside it (under the panels) cost nothing a frame. Needs a
+// current GL context for its whole life.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "render/image.hpp"
+#include "scene/camera.hpp"
 
 namespace gimbal::render {
 
@@ -32,8 +35,11 @@ class Framebuffer {
   // for what follows (the overlay); read() and blitToScreen() then take it as it is, until
   // bind() again.
   void bindSingleSampled() const;
-  // Binds it and clears colour (to black) and depth.
+  // Binds it and clears colour (to black) and depth: the whole target, or only `region`
+  // (top-left origin, as a scene viewport), the one part of it that the scene then draws in.
+  // Outside it the frame is black until the overlay draws there.
   void clear() const;
+  void clear(const scene::Viewport& region) const;
   // Resolves the samples and reads the pixels back, top row first.
   Image read() const;
   // Resolves and copies the pixels to the default framebuffer (the window).
@@ -61,6 +67,10 @@ class Framebuffer {
   int samples() const { return samples_; }
 
  private:
+  // A rectangle in GL's bottom-left coordinates, clipped to the target.
+  struct Rect {
+    int x = 0, y = 0, width = 0, height = 0;
+  };
   void resolve() const;
   void release();
   void releaseSaved();
@@ -68,6 +78,8 @@ class Framebuffer {
   int samples_;
   int width_ = 0, height_ = 0;
   mutable bool resolved_ = false;  // bindSingleSampled() since the last bind()
+  mutable Rect region_;            // what the last clear() cleared: the samples in use
+  Rect savedRegion_;               // the region of the saved samples
   unsigned msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
   unsigned savedFbo_ = 0, savedColor_ = 0, savedDepth_ = 0;  // saveSamples(), made on first use

@@ -245,7 +245,7 @@ void Renderer::draw(const scene::Scene& scene, Framebuffer& target,
     target.restoreSamples();
     useViewport(target, viewport);
   } else {
-    target.clear();
+    target.clear(viewport);
     useViewport(target, viewport);
     drawBackground(background);
     saveAfter(0);
