@@ -85,13 +85,15 @@ std::string where(const std::string& what, Size size, float scale, float overflo
   return text;
 }
 
+// The sizes are the outer loops: a frame of another size than the last reallocates the
+// multisampled framebuffer, which costs more than the frame.
 TEST(Layout, NoPresetsRowIsWiderThanTheSidebar) {
   for (const float scale : kScales) {
     const auto renderer = rendererAt(scale);
     ASSERT_NE(renderer, nullptr);
-    for (const std::string& preset : presetNames()) {
-      const AppState state = stateFromJson(presetJson(preset), AppState{});
-      for (const Size size : kSizes) {
+    for (const Size size : kSizes) {
+      for (const std::string& preset : presetNames()) {
+        const AppState state = stateFromJson(presetJson(preset), AppState{});
         Labs labs;
         const float overflow = overflowOf(*renderer, scale, state, size, labs, nullptr);
         EXPECT_EQ(overflow, 0.0f) << where(preset, size, scale, overflow);
@@ -104,21 +106,18 @@ TEST(Layout, NoLessonStepsRowIsWiderThanTheSidebarAskedOrAnswered) {
   for (const float scale : kScales) {
     const auto renderer = rendererAt(scale);
     ASSERT_NE(renderer, nullptr);
-    Labs labs;
-    Lessons lessons(labs);
-    for (int step = 0; step < lessons.stepCount(); ++step) {
-      AppState state;
-      lessons.go(step, state);
-      const std::string title = lessons.current().title;
-      for (const Size size : kSizes) {
-        EXPECT_EQ(overflowOf(*renderer, scale, state, size, labs, &lessons), 0.0f)
-            << where(title + " (asked)", size, scale,
-                     overflowOf(*renderer, scale, state, size, labs, &lessons));
-      }
-      lessons.reveal();
-      for (const Size size : kSizes) {
-        const float overflow = overflowOf(*renderer, scale, state, size, labs, &lessons);
-        EXPECT_EQ(overflow, 0.0f) << where(title + " (answered)", size, scale, overflow);
+    for (const Size size : kSizes) {
+      Labs labs;
+      Lessons lessons(labs);
+      for (int step = 0; step < lessons.stepCount(); ++step) {
+        AppState state;
+        lessons.go(step, state);
+        const std::string title = lessons.current().title;
+        const float asked = overflowOf(*renderer, scale, state, size, labs, &lessons);
+        EXPECT_EQ(asked, 0.0f) << where(title + " (asked)", size, scale, asked);
+        lessons.reveal();
+        const float answered = overflowOf(*renderer, scale, state, size, labs, &lessons);
+        EXPECT_EQ(answered, 0.0f) << where(title + " (answered)", size, scale, answered);
       }
     }
   }
