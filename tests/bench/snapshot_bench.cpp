@@ -1,8 +1,9 @@
 // Whole `gimbal-lab snapshot` processes, timed as a user sees them: one snapshot at
 // 1280×720 with the panels, and a 90-frame sweep (frames per second). Each iteration also
-// times the platform's floor for the same work (gimbal-snapshot-floor: the same context,
-// framebuffer, read-back and PNG, nothing drawn), so the ratio means something on a machine
-// whose speed moves between runs: `x_floor` is the snapshot's time over the floor's.
+// times two floors for the same work, so the ratios mean something on a machine whose speed
+// moves between runs (gimbal-snapshot-floor: the same context, read-back and PNG, nothing
+// drawn): `x_floor` is the snapshot's time over the project's floor (its 4x framebuffer
+// cleared and resolved), `x_bare` over the bare one (a single-sampled framebuffer cleared).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -35,20 +36,26 @@ double timedRun(benchmark::State& state, const char* program,
   return seconds;
 }
 
-// Times `snapshotArgs` (the iteration's time) against the floor for `frames` frames.
+// Times `snapshotArgs` (the iteration's time) against the floors for `frames` frames.
 void againstFloor(benchmark::State& state, const std::vector<std::string>& snapshotArgs,
                   int frames) {
-  const std::vector<std::string> floorArgs = {(outputDir() / "floor-").string(), "1280", "720",
-                                              std::to_string(frames)};
-  double floor = 0.0, snapshot = 0.0;
+  std::vector<std::string> floorArgs = {(outputDir() / "floor-").string(), "1280", "720",
+                                        std::to_string(frames)};
+  std::vector<std::string> bareArgs = floorArgs;
+  bareArgs.push_back("0");
+  double floor = 0.0, bare = 0.0, snapshot = 0.0;
   for (auto _ : state) {
     floor += timedRun(state, FLOOR_EXE, floorArgs);
+    bare += timedRun(state, FLOOR_EXE, bareArgs);
     const double seconds = timedRun(state, GIMBAL_LAB_EXE, snapshotArgs);
     snapshot += seconds;
     state.SetIterationTime(seconds);
   }
-  state.counters["floor_ms"] = 1000.0 * floor / static_cast<double>(state.iterations());
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["floor_ms"] = 1000.0 * floor / iterations;
+  state.counters["bare_ms"] = 1000.0 * bare / iterations;
   state.counters["x_floor"] = snapshot / floor;
+  state.counters["x_bare"] = snapshot / bare;
 }
 
 void SnapshotProcess_1280x720_UI(benchmark::State& state) {
