@@ -114,8 +114,14 @@ class WindowX11 : public ::testing::Test {
     return {};
   }
 
+  // Ctrl+Q. The window may close between the key's press and its release: xdotool then
+  // fails on the window that is gone, after it pressed Ctrl (on the focused window it sends
+  // through XTEST, into the server's own key state). The keys are released without a
+  // window, so that none stays held on this -noreset server for the next test.
   void quit(test::AppProcess& app) {
-    key("ctrl+q");
+    std::string output;
+    test::run(kXdotool, {"key", "--window", windowId_, "ctrl+q"}, &output);
+    test::run(kXdotool, {"keyup", "ctrl", "q"}, &output);
     const std::optional<int> status = app.waitFor(10);
     ASSERT_TRUE(status.has_value()) << "the window did not close on Ctrl+Q";
     EXPECT_EQ(*status, 0) << app.err();
