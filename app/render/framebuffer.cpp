@@ -38,16 +38,40 @@ void copySamples(unsigned from, unsigned to, int x, int y, int width, int height
                     GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
+// A framebuffer with a single-sampled RGBA8 colour renderbuffer; its completeness status.
+GLenum createSingleSampled(int width, int height, unsigned& fbo, unsigned& color) {
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  return glCheckFramebufferStatus(GL_FRAMEBUFFER);
+}
+
+// Copies the colour in a rectangle between two single-sampled framebuffers of equal size.
+void copyColor(unsigned from, unsigned to, int x, int y, int width, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+}
+
 }  // namespace
 
 void Framebuffer::release() {
   releaseSaved();
   glDeleteFramebuffers(1, &msaaFbo_);
   glDeleteFramebuffers(1, &resolveFbo_);
+  glDeleteFramebuffers(1, &sceneFbo_);
   glDeleteRenderbuffers(1, &msaaColor_);
   glDeleteRenderbuffers(1, &msaaDepth_);
   glDeleteRenderbuffers(1, &resolveColor_);
-  msaaFbo_ = resolveFbo_ = msaaColor_ = msaaDepth_ = resolveColor_ = 0;
+  glDeleteRenderbuffers(1, &sceneColor_);
+  msaaFbo_ = resolveFbo_ = sceneFbo_ = msaaColor_ = msaaDepth_ = resolveColor_ = sceneColor_ = 0;
+  sceneTag_.clear();
+  pendingTag_.clear();
+  reused_ = false;
   width_ = height_ = 0;
 }
 
@@ -65,15 +89,13 @@ bool Framebuffer::resize(int width, int height, std::string& error) {
   const GLenum msaaStatus =
       createMultisampled(width, height, samples_, msaaFbo_, msaaColor_, msaaDepth_);
 
-  glGenRenderbuffers(1, &resolveColor_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glGenFramebuffers(1, &resolveFbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor_);
-  const GLenum resolveStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  const GLenum resolveStatus = createSingleSampled(width, height, resolveFbo_, resolveColor_);
+  const GLenum sceneStatus = samples_ == 0
+                                 ? GL_FRAMEBUFFER_COMPLETE
+                                 : createSingleSampled(width, height, sceneFbo_, sceneColor_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (msaaStatus != GL_FRAMEBUFFER_COMPLETE || resolveStatus != GL_FRAMEBUFFER_COMPLETE) {
+  if (msaaStatus != GL_FRAMEBUFFER_COMPLETE || resolveStatus != GL_FRAMEBUFFER_COMPLETE ||
+      sceneStatus != GL_FRAMEBUFFER_COMPLETE) {
     release();
     error = "the " + std::to_string(samples_) + "x multisampled framebuffer is incomplete";
     return false;
@@ -88,6 +110,19 @@ void Framebuffer::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo_);
   glViewport(0, 0, width_, height_);
   resolved_ = false;
+  reused_ = false;
+}
+
+void Framebuffer::keepScene(std::vector<std::uint32_t> tag) {
+  if (samples_ != 0) pendingTag_ = std::move(tag);
+}
+
+bool Framebuffer::reuseScene(const std::vector<std::uint32_t>& tag) const {
+  if (samples_ == 0 || sceneTag_.empty() || tag != sceneTag_) return false;
+  region_ = sceneRegion_;
+  resolved_ = false;
+  reused_ = true;
+  return true;
 }
 
 void Framebuffer::bindSingleSampled() const {
@@ -126,9 +161,19 @@ void Framebuffer::resolve() const {
     glClearColor(0, 0, 0, 1);  // beside the region: black, as a whole clear would leave it
     glClear(GL_COLOR_BUFFER_BIT);
   }
+  if (reused_) {
+    copyColor(sceneFbo_, resolveFbo_, r.x, r.y, r.width, r.height);
+    return;
+  }
   // The same rectangle on both sides: OpenGL ES 3.0 (WebGL2) resolves no other.
   glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
                     r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (!pendingTag_.empty()) {
+    copyColor(resolveFbo_, sceneFbo_, r.x, r.y, r.width, r.height);
+    sceneRegion_ = r;
+    sceneTag_ = std::move(pendingTag_);
+    pendingTag_.clear();
+  }
 }
 
 Image Framebuffer::read() const {

@@ -45,6 +45,16 @@ class Framebuffer {
   // Resolves and copies the pixels to the default framebuffer (the window).
   void blitToScreen(int screenWidth, int screenHeight) const;
 
+  // The resolved scene of a frame is kept (a single-sampled copy, made at the resolve),
+  // tagged with `tag` (every input of the scene's drawing): a later frame with the same tag
+  // calls reuseScene() instead of drawing, and its resolve copies the scene back. The
+  // window draws several frames after each event while only the panels settle; each then
+  // costs a copy instead of the scene at 4x. Single-sampled targets keep nothing.
+  void keepScene(std::vector<std::uint32_t> tag);
+  // Whether the kept scene has this tag; if so the frame's scene is that one (and nothing
+  // need be drawn into the multisampled target).
+  bool reuseScene(const std::vector<std::uint32_t>& tag) const;
+
   // Keeps a copy of the multisampled colour and depth samples, tagged with `tag` (the
   // inputs that determined them), so a later frame that would draw the same samples can copy
   // them back instead. The copy costs as much memory again (32 bytes a pixel), so above
@@ -77,9 +87,14 @@ class Framebuffer {
 
   int samples_;
   int width_ = 0, height_ = 0;
-  mutable bool resolved_ = false;  // bindSingleSampled() since the last bind()
-  mutable Rect region_;            // what the last clear() cleared: the samples in use
-  Rect savedRegion_;               // the region of the saved samples
+  mutable bool resolved_ = false;           // bindSingleSampled() since the last bind()
+  mutable Rect region_;                     // what the last clear() cleared: the samples in use
+  Rect savedRegion_;                        // the region of the saved samples
+  mutable bool reused_ = false;             // reuseScene() since the last bind(): resolve copies it
+  unsigned sceneFbo_ = 0, sceneColor_ = 0;  // the kept scene, resolved
+  mutable Rect sceneRegion_;
+  mutable std::vector<std::uint32_t> sceneTag_;    // empty: nothing kept
+  mutable std::vector<std::uint32_t> pendingTag_;  // keepScene() since the last resolve
   unsigned msaaFbo_ = 0, msaaColor_ = 0, msaaDepth_ = 0;
   unsigned resolveFbo_ = 0, resolveColor_ = 0;
   unsigned savedFbo_ = 0, savedColor_ = 0, savedDepth_ = 0;  // saveSamples(), made on first use

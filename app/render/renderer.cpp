@@ -22,6 +22,13 @@ void setMatrix(int location, const Eigen::Matrix4f& matrix) {
   glUniformMatrix4fv(location, 1, GL_FALSE, matrix.data());  // Eigen is column-major, as GL
 }
 
+// Appends `count` floats' bits to a frame's tags.
+void appendFloats(std::vector<std::uint32_t>& tags, const float* values, int count) {
+  const std::size_t at = tags.size();
+  tags.resize(at + static_cast<std::size_t>(count));
+  std::memcpy(&tags[at], values, static_cast<std::size_t>(count) * sizeof(float));
+}
+
 void setVector(int location, const Eigen::Vector3f& vector) {
   glUniform3f(location, vector.x(), vector.y(), vector.z());
 }
@@ -45,6 +52,19 @@ std::vector<std::size_t> drawOrder(const scene::Scene& scene) {
     }
   }
   return order;
+}
+
+// The lines' tags: each batch's vertices and how it is drawn.
+void appendLineTags(const scene::Scene& scene, std::vector<std::uint32_t>& tags) {
+  for (const scene::LineBatch& batch : scene.lines) {
+    tags.push_back(static_cast<std::uint32_t>(batch.vertices.size()));
+    tags.push_back(batch.depthTested ? 1 : 0);
+    appendFloats(tags, &batch.widthPx, 1);
+    for (const scene::LineVertex& v : batch.vertices) {
+      appendFloats(tags, v.position.data(), 3);
+      appendFloats(tags, v.color.data(), 4);
+    }
+  }
 }
 
 }  // namespace
@@ -150,9 +170,7 @@ std::vector<std::uint32_t> Renderer::stageTags(const scene::Scene& scene,
                                                std::vector<std::size_t>& stageEnd) {
   std::vector<std::uint32_t> tags;
   const auto append = [&tags](const float* values, int count) {
-    const std::size_t at = tags.size();
-    tags.resize(at + static_cast<std::size_t>(count));
-    std::memcpy(&tags[at], values, static_cast<std::size_t>(count) * sizeof(float));
+    appendFloats(tags, values, count);
   };
   append(background.rayFromNdc.data(), 16);
   append(background.viewProj.data(), 16);
@@ -221,6 +239,13 @@ void Renderer::draw(const scene::Scene& scene, Framebuffer& target,
   const auto samePrefix = [&frame](const std::vector<std::uint32_t>& other, std::size_t end) {
     return other.size() >= end && std::equal(frame.begin(), frame.begin() + end, other.begin());
   };
+  // The scene's every input, the lines' too: a frame that draws what the target kept draws
+  // nothing.
+  std::vector<std::uint32_t> whole = frame;
+  appendLineTags(scene, whole);
+  if (target.reuseScene(whole)) return;
+  target.keepScene(std::move(whole));
+
   const int stages = static_cast<int>(stageEnd.size());
   int restored = -1;  // the last stage copied back from the target's saved samples
   for (int s = 0; s < stages; ++s) {

@@ -56,9 +56,9 @@ class HeadlessRenderTest : public ::testing::Test {
   }
 
   static Image render(const scene::Scene& scene, const std::function<void()>* panels = nullptr,
-                      int width = kWidth, int height = kHeight) {
+                      int width = kWidth, int height = kHeight, scene::Viewport viewport = {}) {
     std::string error;
-    Image image = osmesa->render(scene, width, height, {}, panels, error);
+    Image image = osmesa->render(scene, width, height, viewport, panels, error);
     EXPECT_EQ(image.width, width) << error;
     return image;
   }
@@ -118,19 +118,38 @@ TEST_F(HeadlessRenderTest, ReusedAcrossSizesMatchesItsFirstFrame) {
 
 // The peer for frames the renderer draws partly from kept samples: a renderer that has
 // drawn nothing before.
-Image freshImage(const scene::Scene& scene) {
+Image freshImage(const scene::Scene& scene, scene::Viewport viewport = {}) {
   std::string error;
   const auto peer = HeadlessRenderer::create(backends::Backend::OSMesa, error);
   EXPECT_NE(peer, nullptr) << error;
-  return peer ? peer->render(scene, kWidth, kHeight, {}, nullptr, error) : Image{};
+  return peer ? peer->render(scene, kWidth, kHeight, viewport, nullptr, error) : Image{};
+}
+
+TEST_F(HeadlessRenderTest, AnUnchangedSceneIsCopiedBackAndAChangedOneDrawn) {
+  // The second frame of a scene is the first's kept copy, the panels over it drawn anew.
+  scene::Scene scene = test::fullScene();
+  const Image first = render(scene, &test::testPanels());
+  EXPECT_EQ(render(scene, &test::testPanels()).rgba, first.rgba);
+  EXPECT_EQ(render(scene).rgba, freshImage(scene).rgba);  // without the panels: none left over
+  // A line's colour is in the scene too: drawn, not copied, and back again.
+  scene.lines[0].vertices[1].color = {0.1f, 0.2f, 1.0f, 1.0f};
+  const Image recoloured = render(scene, &test::testPanels());
+  EXPECT_GT(differingPixels(recoloured, first), 100);
+  scene.lines[0].vertices[1].color = test::fullScene().lines[0].vertices[1].color;
+  EXPECT_EQ(render(scene, &test::testPanels()).rgba, first.rgba);
+  // So is the viewport.
+  EXPECT_EQ(render(scene, nullptr, kWidth, kHeight, {0, 0, kWidth / 2, kHeight}).rgba,
+            freshImage(scene, {0, 0, kWidth / 2, kHeight}).rgba);
 }
 
 TEST_F(HeadlessRenderTest, AKeptBackgroundGivesTheBytesOfAFreshRenderer) {
   // Two frames in a row with one camera and environment make the renderer keep the sky and
-  // ground; the third copies them back.
+  // ground (and the whole scene); a third with another line copies them back and draws
+  // the lines only.
   scene::Scene scene = test::fullScene();
   render(scene);
   render(scene);
+  scene.lines[0].widthPx = 6;
   EXPECT_EQ(render(scene).rgba, freshImage(scene).rgba);
   // Same background, the cube moved: its old depth must not hide the new position.
   scene.meshes[0].model = translation(kCubeCentre + Eigen::Vector3f(0.8f, 0, -0.6f));
