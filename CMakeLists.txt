@@ -26,6 +26,14 @@ if(EMSCRIPTEN)
   return()
 endif()
 
+# lld links in about a third of GNU ld's time, the sanitized programs most; used when it is
+# there (make sanitize installs it; Debian's emscripten, which make web needs, brings it).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld GIMBAL_HAVE_LLD)
+if(GIMBAL_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 # BUILD_TESTING (on by default) builds the tests.
 include(CTest)
 # GIMBAL_BENCHMARKS (on by default, with BUILD_TESTING) builds the benchmarks of `make bench`.

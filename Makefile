@@ -9,7 +9,7 @@ JOBS ?= $(shell nproc)
 # command installs only its own: `make run` the window's build and run (RUN_PACKAGES);
 # `make web` adds Emscripten and fonttools (which cuts the page's font); `make package` the
 # man page's and icons' tools; `make test` (make deps) all of these and the tests' own;
-# `make sanitize` and `make fuzz` clang-14 and its sanitizer and libFuzzer runtimes too.
+# `make sanitize` and `make fuzz` clang-14, its sanitizer and libFuzzer runtimes and lld too.
 RUN_PACKAGES := build-essential cmake ninja-build pkg-config libeigen3-dev libimgui-dev libstb-dev \
   libglfw3-dev libosmesa6-dev libegl-dev libgl1-mesa-dri libpng-dev libgif-dev libimagequant-dev \
   python3-glad fonts-dejavu-core nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
@@ -24,7 +24,7 @@ PACKAGE_PACKAGES := $(RUN_PACKAGES) help2man librsvg2-bin
 TEST_PACKAGES := $(sort $(WEB_PACKAGES) $(PACKAGE_PACKAGES) libgtest-dev libbenchmark-dev \
   xvfb xauth xdotool libx11-dev python3-scipy python3-pil chromium firefox-esr \
   desktop-file-utils appstream man-db)
-SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev
+SANITIZE_PACKAGES := clang-14 libclang-rt-14-dev lld
 # Debian's nodejs and npm, unless a node with its npm is already there: NodeSource's nodejs
 # package brings npm itself and conflicts with Debian's.
 NODE_PACKAGES := $(if $(shell command -v node && command -v npm),,nodejs npm)

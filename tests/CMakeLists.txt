@@ -7,11 +7,22 @@
 #            which installs nothing: they test the packaging, not the program's memory).
 include(GoogleTest)
 
+# gimbal_test_program(<target>): a test program's own code is compiled at -O1 in a release
+# build (the code it tests keeps the build's -O3 in the libraries it links), which takes a
+# fifth less time than -O3 for these Eigen- and GoogleTest-heavy files. The benchmarks keep
+# the build's flags.
+function(gimbal_test_program target)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+
 # gimbal_gtest(<target> <label> SOURCES ... LIBS ...): a GoogleTest executable whose tests
 # ctest discovers one by one, with the label.
 function(gimbal_gtest target label)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${target} ${T_SOURCES})
+  gimbal_test_program(${target})
   target_link_libraries(${target} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   gtest_discover_tests(${target} PROPERTIES LABELS ${label})
