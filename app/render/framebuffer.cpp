@@ -111,6 +111,7 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
   resolved_ = false;
   reused_ = false;
+  pendingTag_.clear();  // what is drawn from here on is not the scene keepScene() named
 }
 
 void Framebuffer::keepScene(std::vector<std::uint32_t> tag) {

@@ -45,11 +45,12 @@ class Framebuffer {
   // Resolves and copies the pixels to the default framebuffer (the window).
   void blitToScreen(int screenWidth, int screenHeight) const;
 
-  // The resolved scene of a frame is kept (a single-sampled copy, made at the resolve),
-  // tagged with `tag` (every input of the scene's drawing): a later frame with the same tag
-  // calls reuseScene() instead of drawing, and its resolve copies the scene back. The
-  // window draws several frames after each event while only the panels settle; each then
-  // costs a copy instead of the scene at 4x. Single-sampled targets keep nothing.
+  // Keeps the frame's scene, once drawn, tagged with `tag` (every input of its drawing):
+  // the resolve that follows (unless bind() comes first) copies it aside, single-sampled.
+  // A later frame with the same tag calls reuseScene() instead of drawing, and its resolve
+  // copies the scene back. The window draws several frames after each event while only the
+  // panels settle; each then costs a copy instead of the scene at 4x. Single-sampled
+  // targets keep nothing.
   void keepScene(std::vector<std::uint32_t> tag);
   // Whether the kept scene has this tag; if so the frame's scene is that one (and nothing
   // need be drawn into the multisampled target).

@@ -244,7 +244,6 @@ void Renderer::draw(const scene::Scene& scene, Framebuffer& target,
   std::vector<std::uint32_t> whole = frame;
   appendLineTags(scene, whole);
   if (target.reuseScene(whole)) return;
-  target.keepScene(std::move(whole));
 
   const int stages = static_cast<int>(stageEnd.size());
   int restored = -1;  // the last stage copied back from the target's saved samples
@@ -286,6 +285,7 @@ void Renderer::draw(const scene::Scene& scene, Framebuffer& target,
   drawLines(scene, viewProj, viewport);
   glBindVertexArray(0);
   glUseProgram(0);
+  target.keepScene(std::move(whole));  // once it is all drawn: its resolve keeps it
 }
 
 void Renderer::drawBackground(const Background& background) {
