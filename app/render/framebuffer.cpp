@@ -28,14 +28,15 @@ GLenum createMultisampled(int width, int height, int samples, unsigned& fbo, uns
   return glCheckFramebufferStatus(GL_FRAMEBUFFER);
 }
 
-// Copies the samples of colour and depth in a rectangle between two framebuffers of equal
-// size and sample count: with nothing to scale or resolve, Mesa does it as a memory copy.
-void copySamples(unsigned from, unsigned to, int x, int y, int width, int height) {
+// Copies `mask`'s buffers in one rectangle, the same on both sides, between two
+// framebuffers of equal size: a copy when their sample counts agree (Mesa does it as a
+// memory copy), a resolve from a multisampled one (OpenGL ES 3.0, WebGL2, resolves no other
+// rectangle).
+void copyRect(unsigned from, unsigned to, int x, int y, int width, int height, GLbitfield mask) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
   glDisable(GL_SCISSOR_TEST);  // the one fragment test a blit obeys
-  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height,
-                    GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height, mask, GL_NEAREST);
 }
 
 // A framebuffer with a single-sampled RGBA8 colour renderbuffer; its completeness status.
@@ -47,14 +48,6 @@ GLenum createSingleSampled(int width, int height, unsigned& fbo, unsigned& color
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
   return glCheckFramebufferStatus(GL_FRAMEBUFFER);
-}
-
-// Copies the colour in a rectangle between two single-sampled framebuffers of equal size.
-void copyColor(unsigned from, unsigned to, int x, int y, int width, int height) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer(x, y, x + width, y + height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
 }
 
 }  // namespace
@@ -155,22 +148,19 @@ void Framebuffer::clear(const scene::Viewport& region) const {
 
 void Framebuffer::resolve() const {
   const Rect& r = region_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-  glDisable(GL_SCISSOR_TEST);  // the clear and the blit cover the whole rectangle
   if (samples_ != 0 && (r.width != width_ || r.height != height_)) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(0, 0, 0, 1);  // beside the region: black, as a whole clear would leave it
     glClear(GL_COLOR_BUFFER_BIT);
   }
   if (reused_) {
-    copyColor(sceneFbo_, resolveFbo_, r.x, r.y, r.width, r.height);
+    copyRect(sceneFbo_, resolveFbo_, r.x, r.y, r.width, r.height, GL_COLOR_BUFFER_BIT);
     return;
   }
-  // The same rectangle on both sides: OpenGL ES 3.0 (WebGL2) resolves no other.
-  glBlitFramebuffer(r.x, r.y, r.x + r.width, r.y + r.height, r.x, r.y, r.x + r.width,
-                    r.y + r.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  copyRect(msaaFbo_, resolveFbo_, r.x, r.y, r.width, r.height, GL_COLOR_BUFFER_BIT);
   if (!pendingTag_.empty()) {
-    copyColor(resolveFbo_, sceneFbo_, r.x, r.y, r.width, r.height);
+    copyRect(resolveFbo_, sceneFbo_, r.x, r.y, r.width, r.height, GL_COLOR_BUFFER_BIT);
     sceneRegion_ = r;
     sceneTag_ = std::move(pendingTag_);
     pendingTag_.clear();
@@ -214,7 +204,8 @@ void Framebuffer::saveSamples(std::vector<std::uint32_t> tag) {
                                            savedDepth_) != GL_FRAMEBUFFER_COMPLETE) {
     releaseSaved();  // the formats made msaaFbo_ complete, so only lack of memory gets here
   } else {
-    copySamples(msaaFbo_, savedFbo_, region_.x, region_.y, region_.width, region_.height);
+    copyRect(msaaFbo_, savedFbo_, region_.x, region_.y, region_.width, region_.height,
+             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     savedRegion_ = region_;
     savedTag_ = std::move(tag);
   }
@@ -223,7 +214,8 @@ void Framebuffer::saveSamples(std::vector<std::uint32_t> tag) {
 
 void Framebuffer::restoreSamples() const {
   const Rect& r = savedRegion_;
-  copySamples(savedFbo_, msaaFbo_, r.x, r.y, r.width, r.height);
+  copyRect(savedFbo_, msaaFbo_, r.x, r.y, r.width, r.height,
+           GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   bind();
   region_ = savedRegion_;
 }
