@@ -14,13 +14,34 @@ namespace gimbal::ui {
 
 float uiUnit() { return ImGui::GetFontSize() / 20.0f; }
 
+namespace {
+
+// While it lives, the window's font is shrunk by `fits` (the room over the width wanted)
+// when that is under 1: something too wide for its panel (a large font scale on a small
+// screen) drawn smaller instead of cut.
+class ShrinkToFit {
+ public:
+  explicit ShrinkToFit(float fits) : shrunk_(fits < 1.0f) {
+    if (shrunk_) ImGui::SetWindowFontScale(fits);
+  }
+  ~ShrinkToFit() {
+    if (shrunk_) ImGui::SetWindowFontScale(1.0f);
+  }
+  ShrinkToFit(const ShrinkToFit&) = delete;
+  ShrinkToFit& operator=(const ShrinkToFit&) = delete;
+
+ private:
+  bool shrunk_;
+};
+
+}  // namespace
+
 void bigText(const PanelStyle& style, const ImVec4& color, const char* text) {
   if (style.bigFont) ImGui::PushFont(style.bigFont);
-  // Smaller where the panel is too narrow for it (a large font scale on a small screen).
-  const float fits = roomLeft() / ImGui::CalcTextSize(text).x;
-  if (fits < 1.0f) ImGui::SetWindowFontScale(fits);
-  ImGui::TextColored(color, "%s", text);
-  if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
+  {
+    const ShrinkToFit shrink(roomLeft() / ImGui::CalcTextSize(text).x);
+    ImGui::TextColored(color, "%s", text);
+  }
   if (style.bigFont) ImGui::PopFont();
 }
 
@@ -244,12 +265,10 @@ void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
     return static_cast<float>(m.cols()) * (widest + 2 * ImGui::GetStyle().CellPadding.x + 1.0f);
   };
   while (decimals > 1 && tableWidth(decimals) > roomLeft()) --decimals;
-  const float fits = roomLeft() / tableWidth(decimals);
-  if (fits < 1.0f) ImGui::SetWindowFontScale(fits);
+  const ShrinkToFit shrink(roomLeft() / tableWidth(decimals));
   if (!ImGui::BeginTable(id, static_cast<int>(m.cols()),
                          ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedSame |
                              ImGuiTableFlags_NoHostExtendX)) {
-    if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
     return;
   }
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
@@ -261,7 +280,6 @@ void numberTable(const char* id, const Eigen::MatrixXd& m, int decimals,
     }
   }
   ImGui::EndTable();
-  if (fits < 1.0f) ImGui::SetWindowFontScale(1.0f);
 }
 
 namespace {
