@@ -90,6 +90,12 @@ export async function launchBrowser(name, {webgl = true} = {}) {
   };
 }
 
+// Connects to a browser that tests/web/shared_browser.mjs launched, given what it wrote:
+// {endpoint, protocol}. Resolves to the browser, with VIEWPORT as its pages' viewport.
+export function connectBrowser({endpoint, protocol}) {
+  return puppeteer.connect({browserWSEndpoint: endpoint, protocol, defaultViewport: VIEWPORT});
+}
+
 // An Xvfb on a display number it picks itself (-displayfd: the lowest free one, clear of the
 // x11 tests' fixed ones and of another run's); resolves to {name (":N"), stop()}. Depth 24:
 // the probe passes no other.

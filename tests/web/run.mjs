@@ -1,16 +1,17 @@
 // The browser tests of the web build:
 //   node tests/web/run.mjs --site DIR --goldens DIR --out DIR [--only GROUP]
-//                          [--browser chromium|firefox]
+//                          [--browser chromium|firefox] [--shared FILE]
 // serves DIR (build-web/site) on 127.0.0.1, drives Debian's Chromium (or Firefox) at it and
 // runs the test groups (all, or the one --only names: CTest registers each, in each browser,
-// as its own test).
+// as its own test). It launches the browser, or with --shared connects to the one that
+// shared_browser.mjs started and wrote FILE for, and closes the pages it opened there.
 // Prints one line per failed check and a PASS/FAIL line per group; exits 0 when all pass,
 // 1 when a check failed, 2 on a bad command line.
 import fs from "node:fs";
 import path from "node:path";
 import {parseArgs} from "node:util";
 
-import {BROWSERS, launchBrowser} from "./browser.mjs";
+import {BROWSERS, connectBrowser, launchBrowser} from "./browser.mjs";
 import corrupt from "./groups/corrupt.mjs";
 import dpr from "./groups/dpr.mjs";
 import files from "./groups/files.mjs";
@@ -33,14 +34,15 @@ const GROUPS = {timing, goldens, input, link, corrupt, files, lessons, singlefil
 const TEST_LESSONS = path.join(path.dirname(new URL(import.meta.url).pathname), "../labs/lessons");
 const USAGE = "usage: node tests/web/run.mjs --site DIR --goldens DIR --out DIR " +
               `[--only ${Object.keys(GROUPS).join("|")}] ` +
-              `[--browser ${Object.keys(BROWSERS).join("|")}]`;
+              `[--browser ${Object.keys(BROWSERS).join("|")}] [--shared FILE]`;
 
 function commandLine() {
   let values;
   try {
     ({values} = parseArgs({options: {site: {type: "string"}, goldens: {type: "string"},
                                      out: {type: "string"}, only: {type: "string"},
-                                     browser: {type: "string", default: "chromium"}}}));
+                                     browser: {type: "string", default: "chromium"},
+                                     shared: {type: "string"}}}));
   } catch (error) {
     return {error: error.message};
   }
@@ -57,7 +59,25 @@ function commandLine() {
   }
   if (!BROWSERS[values.browser]) return {error: `--browser ${values.browser}: no such browser`};
   if (values.only && !GROUPS[values.only]) return {error: `--only ${values.only}: no such group`};
+  if (values.shared && !fs.existsSync(values.shared)) {
+    return {error: `--shared ${values.shared}: no such file (shared_browser.mjs start writes it)`};
+  }
   return {options: values};
+}
+
+// The browser the groups drive: {browser, close()}. A shared one is left running, without
+// the pages this run opened in it.
+async function openBrowser(options) {
+  if (!options.shared) return launchBrowser(options.browser);
+  const browser = await connectBrowser(JSON.parse(fs.readFileSync(options.shared, "utf8")));
+  const before = new Set(await browser.pages());
+  return {
+    browser,
+    async close() {
+      for (const page of await browser.pages()) if (!before.has(page)) await page.close();
+      await browser.disconnect();
+    },
+  };
 }
 
 // What a group gets: the browser and its name (a key of BROWSERS), the site's URL, the
@@ -96,7 +116,7 @@ async function main() {
   const server = await startServer(options.site, {"/test-lessons/": TEST_LESSONS});
   let launched;
   try {
-    launched = await launchBrowser(options.browser);
+    launched = await openBrowser(options);
     const context = {browser: launched.browser, browserName: options.browser,
                      siteUrl: server.url, site: path.resolve(options.site),
                      goldens: path.resolve(options.goldens), out: path.resolve(options.out)};
