@@ -390,7 +390,15 @@ void Renderer::drawLines(const scene::Scene& scene, const Eigen::Matrix4f& viewP
   glDisable(GL_BLEND);
 }
 
-void Renderer::finish() { glFinish(); }
+void Renderer::finish() {
+#ifdef __EMSCRIPTEN__
+  // Chromium's WebGL finish() is only a flush; reading a pixel back waits for the drawing.
+  GLubyte pixel[4];
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+#else
+  glFinish();
+#endif
+}
 
 std::string Renderer::glRenderer() {
   const GLubyte* name = glGetString(GL_RENDERER);

@@ -30,7 +30,7 @@ target_link_libraries(gimbal-lab PRIVATE gimbal_window gimbal_core gimbal_labs g
 # and -Oz is for wasm-opt at link (the objects stay -O3): 12 KiB less gzip'd WebAssembly.
 target_link_options(gimbal-lab PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -Oz
-  -sEXPORTED_FUNCTIONS=_main,_free,_gimbal_lab_load_state,_gimbal_lab_load_lessons,_gimbal_lab_state_json,_gimbal_lab_idle
+  -sEXPORTED_FUNCTIONS=_main,_free,_gimbal_lab_load_state,_gimbal_lab_load_lessons,_gimbal_lab_state_json,_gimbal_lab_idle,_gimbal_lab_time_frames
   -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
   --preload-file ${PAGE_FONT}@${FONT})
 set_target_properties(gimbal-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SITE_DIR} SUFFIX .js

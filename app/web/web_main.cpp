@@ -42,6 +42,13 @@ extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_state_json() {
 // tests.
 extern "C" EMSCRIPTEN_KEEPALIVE int gimbal_lab_idle() { return app && app->idle() ? 1 : 0; }
 
+// The frame times of WindowApp::timeFrames, for the page's timing test; the caller frees it.
+// Each frame ends once the browser's renderer has drawn it (Renderer::finish); the browser's
+// compositing of the canvas into the page is not in them.
+extern "C" EMSCRIPTEN_KEEPALIVE char* gimbal_lab_time_frames(int frames) {
+  return app && frames > 0 ? strdup(app->timeFrames(frames).c_str()) : nullptr;
+}
+
 int main() {
   using namespace gimbal;
   window::WindowOptions options;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "labs/state_file.hpp"
@@ -28,12 +29,19 @@ int WindowApp::runFramesMode() {
   return 0;
 }
 
+int WindowApp::runBenchMode() {
+  std::cout << timeFrames(options_.benchFrames) << std::flush;
+  return 0;
+}
+
 // Runs of N frames: the state unchanged (what hovering or a settling frame costs; the
 // renderer may reuse its saved samples); the sweep playing at 60 Hz steps (what dragging a
 // slider costs: a new scene every frame), drawn as the window draws moving frames and again
 // at full quality; and the floor: the same panels on a cleared framebuffer, no scene. Each
 // line gives its median's ratio to the floor's.
-int WindowApp::runBenchMode() {
+std::string WindowApp::timeFrames(int frames) {
+  const AppState before = state_;
+  const bool wasPlaying = lab().playing();
   drawFrame();  // the first frame compiles shaders and uploads meshes: not a steady frame
   render::Renderer::finish();
   struct Run {
@@ -46,11 +54,12 @@ int WindowApp::runBenchMode() {
                       {"sweep playing", true, std::nullopt},
                       {"sweep playing, full quality", true, SceneQuality::Still}};
   double floorMedian = 0.0;
+  std::string lines;
   for (const Run& run : runs) {
     lab().setPlaying(state_, run.sweeping);
     std::vector<double> ms;
-    ms.reserve(static_cast<std::size_t>(options_.benchFrames));
-    for (int i = 0; i < options_.benchFrames; ++i) {
+    ms.reserve(static_cast<std::size_t>(frames));
+    for (int i = 0; i < frames; ++i) {
       const auto start = std::chrono::steady_clock::now();
       window_->pollEvents();
       if (run.sweeping) lab().step(state_, kAnimationFrameSeconds, {});
@@ -68,14 +77,17 @@ int WindowApp::runBenchMode() {
     char line[280];
     std::snprintf(line, sizeof line,
                   "%d frames at %dx%d (%s, %s, panels %s, %s): median %.2f ms (%.1fx the floor), "
-                  "p95 %.2f ms, max %.2f ms",
-                  options_.benchFrames, framebuffer_->width(), framebuffer_->height(),
-                  labs::labName(state_.lab), run.name, state_.showPanels ? "on" : "off",
+                  "p95 %.2f ms, max %.2f ms\n",
+                  frames, framebuffer_->width(), framebuffer_->height(), labs::labName(state_.lab),
+                  run.name, state_.showPanels ? "on" : "off",
                   render::Renderer::glRenderer().c_str(), at(0.5), at(0.5) / floorMedian, at(0.95),
                   ms.back());
-    std::cout << line << std::endl;
+    lines += line;
   }
-  return 0;
+  state_ = before;
+  lab().setPlaying(state_, wasPlaying);
+  wake();  // the state as it was, drawn again
+  return lines;
 }
 
 }  // namespace gimbal::window

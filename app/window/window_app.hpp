@@ -52,6 +52,9 @@ class WindowApp {
   // others and the first of them is set up, or the status says what is wrong.
   void loadLessonsText(const std::string& name, const std::string& text);
   const AppState& state() const { return state_; }
+  // Times `frames` frames of each kind (frame_modes.cpp: the floor, unchanged, moving, still),
+  // one line each, and puts the state back: `--bench-frames`, and the browser's timing test.
+  std::string timeFrames(int frames);
   // Nothing left to draw until the next event: no lab running, no frame owed to the last
   // event. The browser's tests wait for this instead of for a quiet spell (web_main.cpp).
   bool idle() { return !animating() && pendingFrames_ == 0; }

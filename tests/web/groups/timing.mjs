@@ -1,12 +1,14 @@
 // Measures, does not judge: how long the page takes from navigation to its first frame,
-// and how much it transfers (as served here, uncompressed, and what gzip -9 would make of
-// each file, as a server that compresses would send it). Fails only when the page does
-// not load or reports an error.
+// how much it transfers (as served here, uncompressed, and what gzip -9 would make of each
+// file, as a server that compresses would send it), and how long its frames take (the
+// desktop's --bench-frames, in the page: gimbalLab.timeFrames). Fails only when the page
+// does not load, reports an error or times no frames.
 import fs from "node:fs";
 import path from "node:path";
 import zlib from "node:zlib";
 
-import {openPage} from "../browser.mjs";
+import {openPage, openScene, pageState} from "../browser.mjs";
+import {jsonDifference} from "../json.mjs";
 
 // Runs in the page before its scripts: notes the time (ms since navigation start) of the
 // first animation frame at which the app has drawn a frame, so to within one frame.
@@ -19,6 +21,25 @@ function noteFirstFrame() {
 }
 
 const kB = (bytes) => `${(bytes / 1024).toFixed(1)} KiB`;
+const TIMED_FRAMES = 20;  // of each kind; a still frame takes some 130 ms in Chromium here
+
+// The frame times of gunner-25 at the golden's size, as `gimbal-lab window --bench-frames`
+// gives them on the desktop: the floor (the panels alone), the state unchanged, the sweep
+// playing as moving frames and at full quality, each a median with its ratio to the floor.
+async function logFrameTimes(browser, siteUrl, check, log) {
+  const page = await openScene(browser, siteUrl, "preset=gunner-25");
+  const before = await pageState(page);
+  const lines = (await page.evaluate((n) => window.gimbalLab.timeFrames(n), TIMED_FRAMES))
+                    .trim().split("\n");
+  const after = await pageState(page);
+  const changed = jsonDifference(after, before, 0);
+  check(!changed, `timeFrames did not put the state back: ${changed}`);
+  check(page.problems.length === 0, page.problems.join("; "));
+  await page.close();
+  check(lines.length === 4 && lines.every((line) => /median \d+\.\d+ ms/.test(line)),
+        `timeFrames gave no four frame times: ${lines.join(" / ")}`);
+  for (const line of lines) log(line);
+}
 
 export default async function timing({browser, siteUrl, site, check, log}) {
   const page = await openPage(browser, `${siteUrl}index.html#preset=gunner-80`,
@@ -68,4 +89,6 @@ export default async function timing({browser, siteUrl, site, check, log}) {
     if (!siteFiles.has(name)) log(`also asked for: ${name} (not in the site)`);
   }
   for (const name of siteFiles) if (!fetched.has(name)) log(`not fetched: ${name}`);
+
+  await logFrameTimes(browser, siteUrl, check, log);
 }
