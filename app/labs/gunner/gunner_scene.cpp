@@ -1,8 +1,10 @@
 #include "labs/gunner/gunner_scene.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "core/euler.hpp"
@@ -35,6 +37,7 @@ const Vector4f kEllipseColor{1.00f, 0.85f, 0.10f, 1.0f};
 // The auto camera looks from this far round from straight behind the gun, and this high.
 constexpr double kCameraSideDeg = 65.0;
 constexpr double kCameraElevationDeg = 30.0;
+constexpr float kFramingMargin = 0.04f;
 
 Eigen::AlignedBox3f boundsOf(const Mesh& mesh) {
   Eigen::AlignedBox3f box;
@@ -100,12 +103,20 @@ Camera autoCamera(const GunnerState& state, float aspect) {
     subject.push_back(kMountPosition +
                       aircraft.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
   }
-  const Vector3f aim = kMountPosition + kSkyRadius * mount.lineOfSight().cast<float>();
-  const Eigen::Matrix<double, 3, 2> J = mount.jacobian();
-  for (int k = 0; k < 2; ++k) {
-    for (const float sign : {1.0f, -1.0f}) {
-      // The ellipse and, above it, its caption.
-      subject.push_back(aim + sign * 1.4f * kEllipseScale * J.col(k).cast<float>());
+  // The aim point with its ellipse and, above it, the caption, wherever the elevation puts
+  // them at this azimuth, from the horizon (or the gun's elevation below it) to the zenith:
+  // the camera holds still while the elevation changes (a sweep, a slider dragged), so that
+  // only the gun moves, and the renderer keeps the sky and both aircraft from frame to frame.
+  constexpr int kArcSteps = 18;  // 5° apart: the ellipse's margin covers the arc between
+  const double lowest = std::min(mount.elevation, 0.0);
+  for (int i = 0; i <= kArcSteps; ++i) {
+    const GunnerMount along{mount.azimuth, lowest + (kPi / 2 - lowest) * i / kArcSteps};
+    const Vector3f aim = kMountPosition + kSkyRadius * along.lineOfSight().cast<float>();
+    const Eigen::Matrix<double, 3, 2> J = along.jacobian();
+    for (int k = 0; k < 2; ++k) {
+      for (const float sign : {1.0f, -1.0f}) {
+        subject.push_back(aim + sign * 1.4f * kEllipseScale * J.col(k).cast<float>());
+      }
     }
   }
   if (state.target.show) {
@@ -115,7 +126,7 @@ Camera autoCamera(const GunnerState& state, float aspect) {
       subject.push_back(where + offset);
     }
   }
-  return scene::framePoints(subject, direction, aspect);
+  return scene::framePoints(subject, direction, aspect, kFramingMargin);
 }
 
 namespace {
@@ -165,6 +176,18 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   Material gunMetal = metal;
   if (aimLit) gunMetal.emissive = 0.45f;
   scene.meshes.push_back({lib.biplane, placement(Eigen::Matrix3d::Identity(), pivot), paint, true});
+  // The target before the mount's moving parts: as the gun sweeps, the renderer keeps what it
+  // drew up to the first mesh that changed (Renderer::draw), both aircraft with the sky.
+  std::optional<Vector3f> targetAt;
+  if (state.target.show) {
+    const GunnerMount target{deg2rad(state.target.azimuthDeg), deg2rad(state.target.elevationDeg)};
+    // Flying level, across the line of sight: nose along the target's elevation axis.
+    const Vector3d forward = target.elevationAxis();
+    Eigen::Matrix3d attitude;
+    attitude << forward, target.azimuthAxis().cross(forward), target.azimuthAxis();
+    targetAt = pivot + kTargetDistance * target.lineOfSight().cast<float>();
+    scene.meshes.push_back({lib.enemy, placement(attitude, *targetAt), paint, true});
+  }
   scene.meshes.push_back({lib.mountRing, placement(ringFrame, pivot), metal, true});
   scene.meshes.push_back({lib.gun, placement(gunFrame, pivot), gunMetal, true});
 
@@ -235,16 +258,7 @@ Scene buildScene(const GunnerState& state, const Camera& camera,
   }
   scene.labels.push_back({aim + 1.25f * kEllipseScale * tangentUp, caption, kEllipseColor});
 
-  if (state.target.show) {
-    const GunnerMount target{deg2rad(state.target.azimuthDeg), deg2rad(state.target.elevationDeg)};
-    // Flying level, across the line of sight: nose along the target's elevation axis.
-    const Vector3d forward = target.elevationAxis();
-    Eigen::Matrix3d attitude;
-    attitude << forward, target.azimuthAxis().cross(forward), target.azimuthAxis();
-    const Vector3f where = pivot + kTargetDistance * target.lineOfSight().cast<float>();
-    scene.meshes.push_back({lib.enemy, placement(attitude, where), paint, true});
-    scene.labels.push_back(targetLabel(where, feedback));
-  }
+  if (targetAt) scene.labels.push_back(targetLabel(*targetAt, feedback));
 
   return scene;
 }
