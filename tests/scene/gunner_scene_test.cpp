@@ -258,5 +258,26 @@ TEST(GunnerScene, TheAutoCameraShowsTheWholeSubjectAndTheGunLargeAtEveryAspect) 
   }
 }
 
+TEST(GunnerScene, TheAutoCameraHoldsStillWhileTheElevationChangesAndFollowsTheAzimuth) {
+  // A sweep or a dragged elevation moves the gun and nothing else: the view is the same at
+  // every elevation from the horizon up (the renderer then keeps the sky and the aircraft).
+  for (const double az : {0.0, 135.0, 250.0}) {
+    const Camera level = autoCamera(gunner(az, 0).section<GunnerState>(), 16.0f / 9);
+    for (const double el : {10.0, 25.0, 80.0, 89.0, 90.0}) {
+      const Camera raised = autoCamera(gunner(az, el).section<GunnerState>(), 16.0f / 9);
+      EXPECT_EQ(raised.eye, level.eye) << az << " " << el;
+      EXPECT_EQ(raised.target, level.target) << az << " " << el;
+    }
+    // Below the horizon the arc reaches down to the gun's elevation, so the aim point stays
+    // in view.
+    const Camera lowered = autoCamera(gunner(az, -40).section<GunnerState>(), 16.0f / 9);
+    EXPECT_FALSE(lowered.eye.isApprox(level.eye)) << az;
+  }
+  // The camera stands behind the gun's side: it turns with the azimuth.
+  EXPECT_FALSE(
+      autoCamera(gunner(135, 25).section<GunnerState>(), 16.0f / 9)
+          .eye.isApprox(autoCamera(gunner(200, 25).section<GunnerState>(), 16.0f / 9).eye));
+}
+
 }  // namespace
 }  // namespace gimbal::scene
