@@ -62,7 +62,10 @@ int main() {
                      "); showing the default scene.");
   }
   // A finger needs about 9 mm: sliders and buttons half as large again as for a mouse.
-  if (web::coarsePointer()) options.fontScale = kTouchFontScale;
+  if (web::coarsePointer()) {
+    options.fontScale = kTouchFontScale;
+    options.touch = true;
+  }
   static web::BrowserHost host;
   app = new window::WindowApp(options, host);
   if (!link.lessons.empty()) web::fetchLessons(link.lessons);

@@ -204,4 +204,9 @@ std::vector<HelpRow> helpRows(labs::Lab& lab) {
   return rows;
 }
 
+const char* firstStartHint(bool touch) {
+  return touch ? "drag a finger to orbit  ·  pinch to zoom"
+               : "L: lessons  ·  F1: keys  ·  drag to orbit";
+}
+
 }  // namespace gimbal::window

@@ -35,4 +35,8 @@ struct HelpRow {
 };
 std::vector<HelpRow> helpRows(labs::Lab& lab);
 
+// The hint shown at the first start until the first input: the keys to begin with, or on a
+// touch screen, which has none, the gestures (the lessons and help are buttons in sight).
+const char* firstStartHint(bool touch);
+
 }  // namespace gimbal::window

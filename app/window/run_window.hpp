@@ -17,7 +17,8 @@ struct WindowOptions {
   bool newStateFile = false;         // statePath does not exist yet: Ctrl+S creates it
   std::optional<int> width, height;  // unset: the remembered layout, or 1600×900
   std::optional<float> fontScale;    // unset: the remembered layout, or 1
-  int frames = 0;                    // > 0: render this many frames, save `screenshot`, exit
+  bool touch = false;  // a touch screen (the browser's coarse pointer): hints name gestures
+  int frames = 0;      // > 0: render this many frames, save `screenshot`, exit
   std::string screenshot;
   int benchFrames = 0;        // > 0: render this many frames and print frame times
   std::string screenshotDir;  // where F12 writes; empty: the current directory

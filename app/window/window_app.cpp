@@ -20,6 +20,7 @@
 #include "text/printable.hpp"
 #include "ui/theme.hpp"
 #include "window/help.hpp"
+#include "window/key_bindings.hpp"
 
 namespace gimbal::window {
 
@@ -261,8 +262,7 @@ void WindowApp::drawNotices() {
   const float line = ImGui::GetTextLineHeightWithSpacing();
   if (toast) notice(toast_, static_cast<float>(v.y) + line, false);
   if (showHint_) {
-    notice("L: lessons  ·  F1: keys  ·  drag to orbit", static_cast<float>(v.y + v.height) - line,
-           true);
+    notice(firstStartHint(options_.touch), static_cast<float>(v.y + v.height) - line, true);
   }
 }
 

@@ -28,6 +28,22 @@
 namespace gimbal {
 namespace {
 
+TEST(FirstStartHint, NamesKeysThatWorkAndOnATouchScreenNoKeysAtAll) {
+  const std::string keys = window::firstStartHint(false);
+  EXPECT_NE(keys.find("L: lessons"), std::string::npos) << keys;
+  EXPECT_NE(keys.find("F1: keys"), std::string::npos) << keys;
+  ASSERT_NE(window::findBinding(GLFW_KEY_L, false), nullptr);
+  EXPECT_EQ(window::findBinding(GLFW_KEY_L, false)->command, ui::Command::ToggleLessons);
+  ASSERT_NE(window::findBinding(GLFW_KEY_F1, false), nullptr);
+  EXPECT_EQ(window::findBinding(GLFW_KEY_F1, false)->command, ui::Command::ToggleHelp);
+  // A phone has no keyboard: the hint points at what a finger can do.
+  const std::string touch = window::firstStartHint(true);
+  for (const window::KeyBinding& b : window::keyBindings()) {
+    EXPECT_EQ(touch.find(std::string(b.keyName) + ":"), std::string::npos) << b.keyName;
+  }
+  EXPECT_NE(touch.find("finger"), std::string::npos) << touch;
+}
+
 TEST(CameraControl, OrbitAndZoomKeepTheTargetAndPanKeepsTheViewDirection) {
   const scene::Camera c = labs::gunner::autoCamera(GunnerState{}, 16.0f / 9);
   const float distance = (c.eye - c.target).norm();
