@@ -33,4 +33,16 @@ int BrowserHost::run(window::WindowApp& app) {
   return 0;
 }
 
+void BrowserHost::rest() {
+  if (resting_) return;
+  resting_ = true;
+  emscripten_pause_main_loop();
+}
+
+void BrowserHost::resume() {
+  if (!resting_) return;
+  resting_ = false;
+  emscripten_resume_main_loop();
+}
+
 }  // namespace gimbal::web

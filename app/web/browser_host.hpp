@@ -25,6 +25,13 @@ class BrowserHost : public window::Host {
 
   // Never returns: the browser calls the app's frames from then on.
   int run(window::WindowApp& app) override;
+  // The page stops calling the app's frames while it is idle, so that an open page costs
+  // nothing (on a phone, its battery) until a finger, a key or a file wakes it.
+  void rest() override;
+  void resume() override;
+
+ private:
+  bool resting_ = false;
 };
 
 }  // namespace gimbal::web

@@ -25,6 +25,8 @@ class DesktopHost : public Host {
   void startFailed(const std::string&) override {}  // stderr has it
 
   int run(WindowApp& app) override;
+  void rest() override {}  // the loop (runDesktop) waits for events itself
+  void resume() override {}
 
  private:
   std::string widgetRectsPath_ = widgetRectsPathFromEnvironment();

@@ -47,6 +47,10 @@ class Host {
   // Runs the app once it is set up, and returns its exit status: the desktop's event loop
   // (or a CI mode), or the browser's animation frames, which never return.
   virtual int run(WindowApp& app) = 0;
+  // The browser's animation frames: none needed until the next event (the app is idle), and
+  // needed again (an event woke it). The desktop's loop sleeps in glfwWaitEvents instead.
+  virtual void rest() = 0;
+  virtual void resume() = 0;
 };
 
 }  // namespace gimbal::window

@@ -50,6 +50,8 @@ void WindowApp::browserFrame() {
     wake();
   }
   if (animating() || pendingFrames_ > 0) tick();
+  // Idle, with no notice to take down: no frames until an event wakes the app (wake()).
+  if (idle() && toastUntil_ == 0.0) host_.rest();
 }
 
 void WindowApp::tick() {

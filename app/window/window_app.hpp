@@ -45,7 +45,10 @@ class WindowApp {
   void onMouseButton(int button, int action);
   void onCursor(double x, double y);
   void onScroll(double steps);
-  void wake() { pendingFrames_ = kFramesAfterEvent; }
+  void wake() {
+    pendingFrames_ = kFramesAfterEvent;
+    host_.resume();
+  }
   // A state file's text, chosen in the browser's file picker (`name` is the file's).
   void loadStateText(const std::string& name, const std::string& text);
   // A lesson file's text (the browser's file picker or link): its steps are added after the

@@ -1,11 +1,24 @@
 // A screen of two device pixels per CSS pixel (a phone, a laptop's Retina screen): the
 // canvas has the screen's pixels, not the page's (app/backends/web_context.cpp), and the
 // panel's text is rasterised at that resolution, so its widgets are twice as many pixels
-// tall. A resize of the page resizes the canvas, and the app draws on.
+// tall. A resize of the page resizes the canvas, and the app draws on; idle before it, the
+// page asked for no animation frames at all (BrowserHost::rest: an open page costs nothing).
 import {openPage, pageWidgets, settle} from "../browser.mjs";
 
 const PAGE = {width: 800, height: 600};
 const RESIZED = {width: 1000, height: 700};
+
+const IDLE_MS = 1000;
+
+// Runs in the page before its scripts: counts the animation frames asked for.
+function countAnimationFrames() {
+  const request = window.requestAnimationFrame.bind(window);
+  window.animationFramesAsked = 0;
+  window.requestAnimationFrame = (callback) => {
+    window.animationFramesAsked += 1;
+    return request(callback);
+  };
+}
 
 const canvasSize = (page) => page.$eval("#canvas", (c) => ({width: c.width, height: c.height}));
 const frames = (page) => page.evaluate(() => window.gimbalLab.frames);
@@ -14,7 +27,8 @@ const frames = (page) => page.evaluate(() => window.gimbalLab.frames);
 // height of its elevation slider's rect (canvas pixels).
 async function open(browser, siteUrl, deviceScaleFactor) {
   const page = await openPage(browser, `${siteUrl}index.html#preset=gunner-80`,
-                              {viewport: {...PAGE, deviceScaleFactor}});
+                              {viewport: {...PAGE, deviceScaleFactor},
+                               onNewDocument: countAnimationFrames});
   await settle(page);
   const slider = (await pageWidgets(page)).elevation;
   if (!slider) throw new Error("the gunner panel published no 'elevation' widget");
@@ -37,6 +51,13 @@ export default async function dpr({browser, siteUrl, check, log}) {
   check(Math.abs(ratio - 2) <= 0.3, `at ratio 2 the elevation slider is ${height} px tall, ` +
                                     `×${ratio.toFixed(2)} its ${single.height} px at ratio 1, ` +
                                     "not about twice (±15 %)");
+
+  const asked = () => page.evaluate(() => window.animationFramesAsked);
+  const askedBefore = await asked();
+  await new Promise((resolve) => setTimeout(resolve, IDLE_MS));
+  const askedIdle = (await asked()) - askedBefore;
+  log(`idle for ${IDLE_MS} ms: ${askedIdle} animation frames asked for`);
+  check(askedIdle === 0, `idle, the page asked for ${askedIdle} animation frames in ${IDLE_MS} ms`);
 
   const before = await frames(page);
   await page.setViewport({...RESIZED, deviceScaleFactor: 2});
